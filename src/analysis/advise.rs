@@ -1,0 +1,113 @@
+//! "What integration scheme should you use?" for a concrete `K`, `D`, Δt.
+
+use serde::Serialize;
+
+use super::exact::{exact_oscillates, exact_propagator};
+use super::spectrum::{Class, spectrum};
+use crate::method::{Integrator, Method, Solve, State};
+use crate::model::{Counted, LinearForce};
+
+/// One method judged at one point.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Verdict {
+    /// Method spec name.
+    pub method: String,
+    /// What the numerical motion does there.
+    pub class: Class,
+    /// `ρ ≤ 1 + tol`.
+    pub stable: bool,
+    /// Every eigenvalue real in `[0, 1]`.
+    pub monotone: bool,
+    /// The numerical motion oscillates exactly when the exact one does.
+    pub qualitatively_right: bool,
+    /// Relative period error (see [`super::Spectrum::period_error`]).
+    pub period_error: Option<f64>,
+    /// Algorithmic damping ratio `−ln ρ/θ`.
+    pub damping_ratio: Option<f64>,
+    /// One-step error `max_ij |G − e^{AΔt}|_ij` per unit state.
+    pub step_error: f64,
+    /// Force evaluations per step (measured on the step code, steady state).
+    pub force_evaluations: u64,
+    /// Linear solves per step (measured).
+    pub linear_solves: u64,
+    /// Explicit or implicit.
+    pub solve: Solve,
+}
+
+/// The verdicts for every method at `(Ω, δ)`, recommended first.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Advice {
+    /// `Ω = Δt·√K`.
+    pub omega: f64,
+    /// `δ = Δt·D`.
+    pub delta: f64,
+    /// Whether the exact motion oscillates (`δ < 2Ω`).
+    pub exact_oscillates: bool,
+    /// Sorted: stable before unstable, qualitatively right before wrong, then by step error, then cost.
+    pub verdicts: Vec<Verdict>,
+}
+
+/// Force evaluations and linear solves of one steady-state step (after one warm-up step).
+pub fn cost_per_step<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64) -> (u64, u64) {
+    let force = LinearForce::spring(omega * omega, delta);
+    let mut state: State<f64> = method.start(&force, 1.0, 0.0, 0.0, 1.0);
+    if method.step(&force, &mut state, 1.0).is_err() {
+        return (0, 0);
+    }
+    let counted = Counted::new(&force);
+    if method.step(&counted, &mut state, 1.0).is_err() {
+        return (0, 0);
+    }
+    (counted.evaluations(), counted.solves())
+}
+
+/// Judges `methods` at `(Ω, δ)` with tolerance `tol`.
+pub fn advise(methods: &[Method], omega: f64, delta: f64, tol: f64) -> Advice {
+    let exact = exact_propagator(omega, delta);
+    let oscillates = exact_oscillates(omega, delta);
+    let mut verdicts: Vec<Verdict> = methods
+        .iter()
+        .map(|m| {
+            let (force_evaluations, linear_solves) = cost_per_step(m, omega, delta);
+            let base = Verdict {
+                method: m.name(),
+                class: Class::Unstable,
+                stable: false,
+                monotone: false,
+                qualitatively_right: false,
+                period_error: None,
+                damping_ratio: None,
+                step_error: f64::INFINITY,
+                force_evaluations,
+                linear_solves,
+                solve: m.info().solve,
+            };
+            let Ok(s) = spectrum(m, omega, delta) else { return base };
+            let class = s.class(tol);
+            let mut step_error = 0.0_f64;
+            for i in 0..2 {
+                for j in 0..2 {
+                    step_error = step_error.max((s.matrix[i][j] - exact[i][j]).abs());
+                }
+            }
+            Verdict {
+                class,
+                stable: class != Class::Unstable,
+                monotone: class == Class::StableMonotone,
+                qualitatively_right: class != Class::Unstable
+                    && (class == Class::StableOscillating) == oscillates,
+                period_error: s.period_error,
+                damping_ratio: s.damping_ratio,
+                step_error,
+                ..base
+            }
+        })
+        .collect();
+    verdicts.sort_by(|a, b| {
+        (!a.stable, !a.qualitatively_right)
+            .cmp(&(!b.stable, !b.qualitatively_right))
+            .then(a.step_error.total_cmp(&b.step_error))
+            .then((a.force_evaluations + a.linear_solves).cmp(&(b.force_evaluations + b.linear_solves)))
+    });
+    Advice { omega, delta, exact_oscillates: oscillates, verdicts }
+}

@@ -1,0 +1,35 @@
+//! The exact solution of the linear test equation, for comparison.
+
+use super::linearise::Mat2;
+
+/// The exact one-step propagator `e^{A·Δt}` of `x'' = −K·x − D·v` in terms of
+/// `Ω = Δt·√K` and `δ = Δt·D`: with `M = [[0, 1], [−Ω², −δ]]`, `s = −δ/2` and
+/// `q² = δ²/4 − Ω²`,
+///
+/// `e^M = e^s·(C·I + S·(M − s·I))`, where `C = cosh q`, `S = sinh q / q`
+/// (overdamped, `q² > 0`), `C = cos p`, `S = sin p / p` with `p² = −q²`
+/// (underdamped), and `C = S = 1` (critical).
+pub fn exact_propagator(omega: f64, delta: f64) -> Mat2 {
+    let s = -0.5 * delta;
+    let q2 = 0.25 * delta * delta - omega * omega;
+    let (c, sq) = if q2 > 0.0 {
+        let q = q2.sqrt();
+        (q.cosh(), q.sinh() / q)
+    } else if q2 < 0.0 {
+        let p = (-q2).sqrt();
+        (p.cos(), p.sin() / p)
+    } else {
+        (1.0, 1.0)
+    };
+    let e = s.exp();
+    // M − s·I = [[−s, 1], [−Ω², −δ − s]] = [[δ/2, 1], [−Ω², −δ/2]].
+    [
+        [e * (c + sq * 0.5 * delta), e * sq],
+        [-e * sq * omega * omega, e * (c - sq * 0.5 * delta)],
+    ]
+}
+
+/// True when the exact motion oscillates: `δ < 2Ω` (`D² < 4K`).
+pub fn exact_oscillates(omega: f64, delta: f64) -> bool {
+    delta < 2.0 * omega
+}

@@ -1,0 +1,193 @@
+//! Stability and monotonicity limits, by bracketing and bisection.
+//!
+//! Each limit is the largest value `s` such that a predicate holds for every
+//! `0 < s′ ≤ s`. The predicate is scanned on a fine geometric ladder from
+//! [`LADDER_START`] to `max`; the first failure is bracketed and bisected to
+//! [`BISECTION_RELATIVE`].
+//!
+//! Round-off: a method with `ρ = 1` in exact arithmetic (trapezoidal,
+//! symplectic Euler below its limit) computes `ρ = 1 ± few ε`, so "stable"
+//! means `ρ ≤ 1 + tol` with a documented tolerance (default
+//! [`DEFAULT_TOLERANCE`], flag `--tolerance`). The price is that a method which
+//! is unstable for every Δt but only by `ρ − 1 = O(Ω²)` (forward Euler on the
+//! oscillator) looks stable below `Ω ≈ √tol`. Such a boundary is an artefact of
+//! the tolerance, and is recognised as one: it moves when the tolerance does.
+//! The limit is searched again with `tol × ARTEFACT_TOLERANCE_FACTOR`; a real
+//! boundary stays put (it moves by about `tol/slope`), an artefact moves by a
+//! power of the factor. When it moves by more than [`ARTEFACT_SHIFT`] the
+//! limit is reported as 0: unstable for every Δt > 0.
+
+use serde::{Serialize, Serializer};
+
+use super::eigen::{eigenvalues_2x2, spectral_radius};
+use super::linearise::amplification_matrix;
+use crate::method::Integrator;
+
+/// Default tolerance on `ρ ≤ 1 + tol` (and on realness and sign of eigenvalues).
+pub const DEFAULT_TOLERANCE: f64 = 1e-12;
+/// Default upper end of the search: limits beyond it are reported as unbounded.
+pub const DEFAULT_MAX: f64 = 100.0;
+/// Smallest value of the scan.
+pub const LADDER_START: f64 = 1e-8;
+/// Ratio between successive points of the scan.
+pub const LADDER_RATIO: f64 = 1.02;
+/// Relative width at which bisection stops.
+pub const BISECTION_RELATIVE: f64 = 1e-12;
+/// The tolerance is multiplied by this to tell real limits from artefacts.
+pub const ARTEFACT_TOLERANCE_FACTOR: f64 = 1e3;
+/// A limit that moves by more than this fraction with the tolerance is an artefact.
+pub const ARTEFACT_SHIFT: f64 = 0.01;
+
+/// A limit: a value (0 when the method fails for every Δt > 0) or unbounded.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Limit {
+    /// The predicate holds on `(0, value]` and fails just above.
+    Finite(f64),
+    /// No failure up to the search maximum.
+    Unbounded,
+}
+
+impl Limit {
+    /// The value, `None` when unbounded.
+    pub fn value(&self) -> Option<f64> {
+        match self {
+            Limit::Finite(v) => Some(*v),
+            Limit::Unbounded => None,
+        }
+    }
+
+    /// True when `x` is inside the limit (`x ≤ value`).
+    pub fn admits(&self, x: f64) -> bool {
+        self.value().is_none_or(|v| x <= v)
+    }
+}
+
+impl Serialize for Limit {
+    /// A number, or `null` when unbounded.
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.value().serialize(s)
+    }
+}
+
+/// How limits are searched.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LimitOptions {
+    /// Search up to this value; beyond it a limit is [`Limit::Unbounded`].
+    pub max: f64,
+    /// Tolerance of `ρ ≤ 1 + tol`.
+    pub tolerance: f64,
+}
+
+impl Default for LimitOptions {
+    fn default() -> Self {
+        LimitOptions { max: DEFAULT_MAX, tolerance: DEFAULT_TOLERANCE }
+    }
+}
+
+/// A method's three limits.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Limits {
+    /// Method spec name.
+    pub method: String,
+    /// Largest `Ω = Δt·√K` with `ρ(G(Ω′, 0)) ≤ 1` for all `0 < Ω′ ≤ Ω`.
+    pub omega_stable: Limit,
+    /// Largest `δ = Δt·D` with `ρ(G(0, δ′)) ≤ 1` for all `0 < δ′ ≤ δ`.
+    pub delta_stable: Limit,
+    /// Largest `δ` with every eigenvalue of `G(0, δ′)` real in `[0, 1]` for all `δ′ ≤ δ`.
+    pub delta_monotone: Limit,
+}
+
+/// Largest `s ≤ max` with `holds(s′, tol)` for all scanned `s′ ≤ s`, to
+/// [`BISECTION_RELATIVE`].
+fn boundary(holds: &impl Fn(f64, f64) -> bool, tol: f64, max: f64) -> Limit {
+    if !holds(LADDER_START, tol) {
+        return Limit::Finite(0.0);
+    }
+    let mut lo = LADDER_START;
+    while lo < max {
+        let hi = (lo * LADDER_RATIO).min(max);
+        if !holds(hi, tol) {
+            let mut hi = hi;
+            while hi - lo > BISECTION_RELATIVE * hi {
+                let mid = 0.5 * (lo + hi);
+                if holds(mid, tol) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            return Limit::Finite(lo);
+        }
+        lo = hi;
+    }
+    Limit::Unbounded
+}
+
+/// The limit of `holds`, with tolerance artefacts reported as 0 (see the module docs).
+pub fn limit_of(holds: impl Fn(f64, f64) -> bool, options: &LimitOptions) -> Limit {
+    let strict = boundary(&holds, options.tolerance, options.max);
+    let Limit::Finite(value) = strict else { return strict };
+    if value == 0.0 {
+        return strict;
+    }
+    let loose = boundary(&holds, options.tolerance * ARTEFACT_TOLERANCE_FACTOR, options.max);
+    let moved = match loose {
+        Limit::Finite(l) => (l - value).abs() > ARTEFACT_SHIFT * value,
+        Limit::Unbounded => true,
+    };
+    if moved { Limit::Finite(0.0) } else { strict }
+}
+
+/// `ρ(G(Ω, δ)) ≤ 1 + tol`; a failed step counts as unstable.
+#[inline]
+pub fn is_stable<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64, tol: f64) -> bool {
+    amplification_matrix(method, omega, delta)
+        .is_ok_and(|g| spectral_radius(&eigenvalues_2x2(&g)) <= 1.0 + tol)
+}
+
+/// Every eigenvalue of `G(Ω, δ)` real (`|Im λ| ≤ tol`) and in `[−tol, 1 + tol]`.
+#[inline]
+pub fn is_monotone<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64, tol: f64) -> bool {
+    amplification_matrix(method, omega, delta).is_ok_and(|g| {
+        eigenvalues_2x2(&g)
+            .iter()
+            .all(|l| l.im.abs() <= tol && l.re >= -tol && l.re <= 1.0 + tol)
+    })
+}
+
+/// The oscillation limit: largest `Ω` stable on `a = −Kx` (δ = 0).
+pub fn omega_stable<M: Integrator + ?Sized>(method: &M, options: &LimitOptions) -> Limit {
+    limit_of(|omega, tol| is_stable(method, omega, 0.0, tol), options)
+}
+
+/// The damping stability limit: largest `δ` stable on `a = −Dv` (K = 0).
+pub fn delta_stable<M: Integrator + ?Sized>(method: &M, options: &LimitOptions) -> Limit {
+    limit_of(|delta, tol| is_stable(method, 0.0, delta, tol), options)
+}
+
+/// The monotone limit: largest `δ` with monotone decay on `a = −Dv` (K = 0).
+pub fn delta_monotone<M: Integrator + ?Sized>(method: &M, options: &LimitOptions) -> Limit {
+    limit_of(|delta, tol| is_monotone(method, 0.0, delta, tol), options)
+}
+
+/// All three limits of a method.
+///
+/// ```
+/// use steplab::analysis::{limits, Limit, LimitOptions};
+/// use steplab::method::Method;
+///
+/// let se: Method = "symplectic-euler".parse().unwrap();
+/// let l = limits(&se, &LimitOptions::default());
+/// assert!((l.omega_stable.value().unwrap() - 2.0).abs() < 1e-9);   // Δt < 2/√K
+/// assert!((l.delta_monotone.value().unwrap() - 1.0).abs() < 1e-9); // Δt < 1/D
+/// let fe: Method = "forward-euler".parse().unwrap();
+/// assert_eq!(limits(&fe, &LimitOptions::default()).omega_stable, Limit::Finite(0.0));
+/// ```
+pub fn limits<M: Integrator + ?Sized>(method: &M, options: &LimitOptions) -> Limits {
+    Limits {
+        method: method.info().name,
+        omega_stable: omega_stable(method, options),
+        delta_stable: delta_stable(method, options),
+        delta_monotone: delta_monotone(method, options),
+    }
+}

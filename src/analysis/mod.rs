@@ -1,0 +1,27 @@
+//! Linearisation of a method on `q' = Aq` (`a = −Kx − Dv`), eigenvalues of its
+//! amplification matrix `G(Ω, δ)`, limits, sweeps of the (Ω, δ) plane, advice.
+//!
+//! `Ω = Δt·√K` and `δ = Δt·D` are the only parameters `G`'s eigenvalues
+//! depend on.
+
+mod advise;
+mod eigen;
+mod exact;
+mod limits;
+mod linearise;
+mod spectrum;
+mod sweep;
+
+pub use advise::{Advice, Verdict, advise, cost_per_step};
+pub use eigen::{det2, eigenvalues, eigenvalues_2x2, spectral_radius};
+pub use exact::{exact_oscillates, exact_propagator};
+pub use limits::{
+    ARTEFACT_SHIFT, ARTEFACT_TOLERANCE_FACTOR, BISECTION_RELATIVE, DEFAULT_MAX, DEFAULT_TOLERANCE,
+    LADDER_RATIO, LADDER_START, Limit, LimitOptions, Limits, delta_monotone, delta_stable,
+    is_monotone, is_stable, limit_of, limits, omega_stable,
+};
+pub use linearise::{Mat2, amplification_matrix, amplification_matrix_n};
+pub use spectrum::{
+    Class, Eigenvalue, Spectrum, classify, complex_pair, period_and_damping, spectrum,
+};
+pub use sweep::{ClassCounts, Grid, Interval, SweepPoint, classify_point, sweep, sweep_counts};

@@ -1,0 +1,204 @@
+//! Command-line types (clap derive). Parsing and validation only; the work is in `commands`.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use steplab::analysis::{DEFAULT_MAX, DEFAULT_TOLERANCE};
+use steplab::method::Method;
+
+/// How time integrators for particle motion behave: stability and monotone
+/// limits, period error, numerical damping and phase-space area, from each
+/// method's own step code linearised on a = −K·x − D·v.
+///
+/// Every analysis is in the plane Ω = Δt·√K, δ = Δt·D.
+#[derive(Debug, Parser)]
+#[command(name = "steplab", version, propagate_version = true)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// List the built-in methods: family, explicit/implicit, symplectic, order.
+    Methods(MethodsArgs),
+    /// The amplification matrix G at one point (Ω, δ) and its eigenvalues,
+    /// spectral radius, det G, period error and damping ratio.
+    Eig(EigArgs),
+    /// Stability and monotone limits: omega_stable (a = −Kx), delta_stable and
+    /// delta_monotone (a = −Dv), found by bisection to 1e-12 relative.
+    Limits(LimitsArgs),
+    /// Classify an N×N grid of the (Ω, δ) plane: unstable, stable-oscillating, stable-monotone.
+    Sweep(SweepArgs),
+    /// Assert limits and properties from a TOML spec; exit 1 if any fails (for CI).
+    Check(CheckArgs),
+    /// Which method for a scene with stiffness K, damping D and step Δt? Every
+    /// method judged there, recommended first.
+    Advise(AdviseArgs),
+    /// The main job: the full report (for now, the limits table of every method).
+    Report(ReportArgs),
+}
+
+/// Output format for tabular data.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// Aligned columns for a terminal.
+    Table,
+    /// JSON for scripts.
+    Json,
+    /// Comma-separated values.
+    Csv,
+}
+
+/// Output format of `sweep`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SweepFormat {
+    /// Points per class, per method.
+    Summary,
+    /// One row per point: method, omega, delta, class, spectral_radius, det.
+    Csv,
+    /// Counts and every point, per method.
+    Json,
+}
+
+/// The round-off tolerance shared by every analysis.
+#[derive(Debug, Args)]
+pub struct ToleranceArg {
+    /// Stable means ρ ≤ 1 + TOL (ρ = 1 in exact arithmetic computes as 1 ± a few ε);
+    /// eigenvalues count as real when |Im λ| ≤ TOL.
+    #[arg(long, value_name = "TOL", default_value_t = DEFAULT_TOLERANCE, value_parser = positive_finite, allow_negative_numbers = true)]
+    pub tolerance: f64,
+}
+
+#[derive(Debug, Args)]
+pub struct MethodsArgs {
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+#[derive(Debug, Args)]
+pub struct EigArgs {
+    /// Method spec: a name from `steplab methods`, or newmark:beta=B,gamma=G.
+    #[arg(long, short, value_name = "M", value_parser = parse_method)]
+    pub method: Method,
+    /// Ω = Δt·√K, ≥ 0.
+    #[arg(long, value_name = "W", value_parser = non_negative_finite, allow_negative_numbers = true)]
+    pub omega: f64,
+    /// δ = Δt·D, ≥ 0.
+    #[arg(long, value_name = "D", default_value_t = 0.0, value_parser = non_negative_finite, allow_negative_numbers = true)]
+    pub delta: f64,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+#[derive(Debug, Args)]
+pub struct LimitsArgs {
+    /// Method spec (repeatable); all built-in methods when omitted.
+    #[arg(long, short, value_name = "M", value_parser = parse_method)]
+    pub method: Vec<Method>,
+    /// Search limits up to X; beyond it a limit is reported as unbounded (JSON null).
+    #[arg(long, value_name = "X", default_value_t = DEFAULT_MAX, value_parser = positive_finite, allow_negative_numbers = true)]
+    pub max: f64,
+    #[command(flatten)]
+    pub tolerance: ToleranceArg,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// Method spec (repeatable, at least one).
+    #[arg(long, short, value_name = "M", value_parser = parse_method, required = true)]
+    pub method: Vec<Method>,
+    /// Range of Ω = Δt·√K, as A:B with 0 ≤ A ≤ B.
+    #[arg(long, value_name = "A:B", default_value = "0:4", value_parser = parse_range, allow_hyphen_values = true)]
+    pub omega: (f64, f64),
+    /// Range of δ = Δt·D, as A:B with 0 ≤ A ≤ B.
+    #[arg(long, value_name = "A:B", default_value = "0:4", value_parser = parse_range, allow_hyphen_values = true)]
+    pub delta: (f64, f64),
+    /// Points per axis (N×N points in all).
+    #[arg(long, short, value_name = "N", default_value_t = 400)]
+    pub resolution: usize,
+    #[command(flatten)]
+    pub tolerance: ToleranceArg,
+    #[arg(long, value_enum, default_value_t = SweepFormat::Summary)]
+    pub format: SweepFormat,
+}
+
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    /// The spec: `tolerance = …` and [[expect]] tables with method = "…" and
+    /// omega_stable / delta_stable / delta_monotone (number or "unbounded") or
+    /// area_preserving = true|false. See examples/seed-limits.toml.
+    #[arg(value_name = "SPEC.toml")]
+    pub spec: PathBuf,
+    /// Table or JSON (CSV is not offered: the rows mix numbers and verdicts).
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+#[derive(Debug, Args)]
+pub struct AdviseArgs {
+    /// Stiffness per unit mass K = −∂a/∂x, ≥ 0.
+    #[arg(long, value_name = "K", value_parser = non_negative_finite, allow_negative_numbers = true)]
+    pub k: f64,
+    /// Damping per unit mass D = −∂a/∂v, ≥ 0.
+    #[arg(long, value_name = "D", default_value_t = 0.0, value_parser = non_negative_finite, allow_negative_numbers = true)]
+    pub d: f64,
+    /// Time step Δt (e.g. the frame time), > 0.
+    #[arg(long, value_name = "H", value_parser = positive_finite, allow_negative_numbers = true)]
+    pub dt: f64,
+    /// Method spec (repeatable); all built-in methods when omitted.
+    #[arg(long, short, value_name = "M", value_parser = parse_method)]
+    pub method: Vec<Method>,
+    #[command(flatten)]
+    pub tolerance: ToleranceArg,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// Output folder (the figures come with the report issue).
+    #[arg(long, value_name = "DIR", default_value = "reports")]
+    pub out: PathBuf,
+}
+
+fn parse_method(text: &str) -> Result<Method, String> {
+    text.parse().map_err(|e: steplab::method::SpecError| e.to_string())
+}
+
+fn parse_number(text: &str) -> Result<f64, String> {
+    let v: f64 = text.trim().parse().map_err(|_| format!("'{text}' is not a number"))?;
+    if !v.is_finite() {
+        return Err(format!("{text} is not finite: give a finite number"));
+    }
+    Ok(v)
+}
+
+fn non_negative_finite(text: &str) -> Result<f64, String> {
+    let v = parse_number(text)?;
+    if v < 0.0 {
+        return Err(format!("{text} is negative: give a number ≥ 0"));
+    }
+    Ok(v)
+}
+
+fn positive_finite(text: &str) -> Result<f64, String> {
+    let v = parse_number(text)?;
+    if v <= 0.0 {
+        return Err(format!("{text} must be > 0"));
+    }
+    Ok(v)
+}
+
+fn parse_range(text: &str) -> Result<(f64, f64), String> {
+    let (a, b) = text
+        .split_once(':')
+        .ok_or_else(|| format!("'{text}' is not a range: write A:B, e.g. 0:4"))?;
+    let (a, b) = (non_negative_finite(a)?, non_negative_finite(b)?);
+    if a > b {
+        return Err(format!("range {text} is reversed: write the smaller end first"));
+    }
+    Ok((a, b))
+}

@@ -1,0 +1,117 @@
+//! The Newmark β–γ family of the notes, with acceleration consistent with the
+//! force (`a_{n+1} = a(x_{n+1}, v_{n+1})`):
+//!
+//! ```text
+//! x₊ = x + Δt·v + Δt²/2·[(1 − 2β)·a + 2β·a₊]
+//! v₊ = v + Δt·[(1 − γ)·a + γ·a₊]
+//! ```
+//!
+//! Solved for the unknown `a₊` by the shared Newton stage; explicit when β = 0
+//! and the force does not depend on velocity.
+
+use super::newton::ImplicitStage;
+use super::{Integrator, MethodInfo, Solve, State};
+use crate::model::{Force, StepError, Vector};
+
+/// A member of the Newmark family.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Newmark {
+    /// Weight of `a₊` in the position update.
+    pub beta: f64,
+    /// Weight of `a₊` in the velocity update.
+    pub gamma: f64,
+}
+
+/// The named members: `(name, β, γ, description)`.
+pub const NAMED_MEMBERS: [(&str, f64, f64, &str); 4] = [
+    (
+        "newmark-average-acceleration",
+        0.25,
+        0.5,
+        "Newmark β=1/4, γ=1/2: unconditionally stable, no damping; equals the trapezoidal rule",
+    ),
+    (
+        "central-difference",
+        0.0,
+        0.5,
+        "Newmark β=0, γ=1/2 (velocity Verlet): explicit for velocity-free forces, Ω < 2",
+    ),
+    (
+        "linear-acceleration",
+        1.0 / 6.0,
+        0.5,
+        "Newmark β=1/6, γ=1/2: acceleration linear over the step, Ω < 2√3",
+    ),
+    (
+        "fox-goodwin",
+        1.0 / 12.0,
+        0.5,
+        "Newmark β=1/12, γ=1/2: fourth-order period error, Ω < √6",
+    ),
+];
+
+impl Newmark {
+    /// The named member with these parameters, if any.
+    pub fn named(&self) -> Option<(&'static str, &'static str)> {
+        NAMED_MEMBERS
+            .iter()
+            .find(|(_, b, g, _)| *b == self.beta && *g == self.gamma)
+            .map(|(name, _, _, description)| (*name, *description))
+    }
+
+    /// Unconditional stability on the undamped oscillator: `2β ≥ γ ≥ 1/2`.
+    pub fn unconditionally_stable(&self) -> bool {
+        2.0 * self.beta >= self.gamma && self.gamma >= 0.5
+    }
+
+    /// The closed-form critical `Ω = Δt·√K` for `γ ≥ 1/2`, `2β < γ`:
+    /// `Ω_crit = 1/√(γ/2 − β)`. `None` outside that range.
+    pub fn omega_crit_closed_form(&self) -> Option<f64> {
+        (self.gamma >= 0.5 && 2.0 * self.beta < self.gamma)
+            .then(|| 1.0 / (0.5 * self.gamma - self.beta).sqrt())
+    }
+}
+
+impl Integrator for Newmark {
+    fn info(&self) -> MethodInfo {
+        let (name, description) = match self.named() {
+            Some((name, description)) => (name.to_string(), description.to_string()),
+            None => (
+                format!("newmark:beta={},gamma={}", self.beta, self.gamma),
+                format!("Newmark β={}, γ={}", self.beta, self.gamma),
+            ),
+        };
+        MethodInfo {
+            name,
+            family: "newmark",
+            solve: if self.beta == 0.0 { Solve::ExplicitIfVelocityFree } else { Solve::Implicit },
+            // β = 0, γ = 1/2 is velocity Verlet, symplectic in the canonical sense;
+            // other γ = 1/2 members preserve area on linear problems only.
+            symplectic: self.beta == 0.0 && self.gamma == 0.5,
+            order: if self.gamma == 0.5 { 2 } else { 1 },
+            description,
+        }
+    }
+
+    fn step<V: Vector, F: Force<V>>(
+        &self,
+        force: &F,
+        state: &mut State<V>,
+        dt: f64,
+    ) -> Result<(), StepError> {
+        let a = state.accel_now(force);
+        let Newmark { beta, gamma } = *self;
+        let stage = ImplicitStage {
+            x_hat: &state.x.plus(&[(dt, &state.v), (0.5 * dt * dt * (1.0 - 2.0 * beta), &a)]),
+            cx: beta * dt * dt,
+            v_hat: &state.v.plus(&[(dt * (1.0 - gamma), &a)]),
+            cv: gamma * dt,
+            b: &a.zeros_like(),
+            s: 1.0,
+            t: state.t + dt,
+        };
+        let end = stage.solve(force, a.clone())?;
+        state.set(end.x, end.v, Some(end.a), dt);
+        Ok(())
+    }
+}

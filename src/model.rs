@@ -1,0 +1,285 @@
+//! What a method steps: vectors of positions and velocities, and force models
+//! `a(x, v, t)` with the Jacobians an implicit step needs.
+//!
+//! Methods are written once, generically over [`Vector`] and [`Force`], so the
+//! same step code runs on a scalar spring (the analysis: one degree of freedom,
+//! `f64`), on a 2D orbit or on a chain of coupled particles ([`DVector`]).
+
+use std::fmt;
+
+/// A position or velocity: the minimum of linear algebra a step needs.
+///
+/// Implemented for `f64` (one degree of freedom: the test equations the
+/// analysis sweeps) and [`DVector`] (any number of degrees of freedom).
+pub trait Vector: Clone + Send + Sync + fmt::Debug {
+    /// The zero vector of the same dimension.
+    fn zeros_like(&self) -> Self;
+    /// `self ← self + a·x`.
+    fn axpy(&mut self, a: f64, x: &Self);
+    /// Largest absolute component, `‖self‖∞`.
+    fn norm_inf(&self) -> f64;
+    /// Number of components.
+    fn dim(&self) -> usize;
+    /// Component `i`.
+    fn component(&self, i: usize) -> f64;
+    /// Sets component `i`.
+    fn set_component(&mut self, i: usize, value: f64);
+    /// `self + Σ cᵢ·tᵢ`: the linear combinations every step is made of.
+    #[inline]
+    fn plus(&self, terms: &[(f64, &Self)]) -> Self {
+        let mut out = self.clone();
+        for (c, t) in terms {
+            out.axpy(*c, t);
+        }
+        out
+    }
+    /// True when every component is finite.
+    fn is_finite(&self) -> bool {
+        (0..self.dim()).all(|i| self.component(i).is_finite())
+    }
+}
+
+impl Vector for f64 {
+    #[inline]
+    fn zeros_like(&self) -> Self {
+        0.0
+    }
+    #[inline]
+    fn axpy(&mut self, a: f64, x: &Self) {
+        *self += a * x;
+    }
+    #[inline]
+    fn norm_inf(&self) -> f64 {
+        self.abs()
+    }
+    #[inline]
+    fn dim(&self) -> usize {
+        1
+    }
+    #[inline]
+    fn component(&self, _i: usize) -> f64 {
+        *self
+    }
+    #[inline]
+    fn set_component(&mut self, _i: usize, value: f64) {
+        *self = value;
+    }
+}
+
+/// A vector of any dimension (several particles, several space dimensions).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DVector(pub Vec<f64>);
+
+impl DVector {
+    /// The zero vector of dimension `n`.
+    pub fn zeros(n: usize) -> Self {
+        DVector(vec![0.0; n])
+    }
+}
+
+impl Vector for DVector {
+    fn zeros_like(&self) -> Self {
+        DVector::zeros(self.0.len())
+    }
+    #[inline]
+    fn axpy(&mut self, a: f64, x: &Self) {
+        debug_assert_eq!(self.0.len(), x.0.len());
+        for (s, xi) in self.0.iter_mut().zip(&x.0) {
+            *s += a * xi;
+        }
+    }
+    fn norm_inf(&self) -> f64 {
+        self.0.iter().fold(0.0, |m, c| m.max(c.abs()))
+    }
+    fn dim(&self) -> usize {
+        self.0.len()
+    }
+    fn component(&self, i: usize) -> f64 {
+        self.0[i]
+    }
+    fn set_component(&mut self, i: usize, value: f64) {
+        self.0[i] = value;
+    }
+}
+
+/// Why a step could not be taken.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    /// The implicit system `I − cx·∂a/∂x − cv·∂a/∂v` is singular at this step.
+    Singular,
+    /// Newton's method did not converge in the allowed iterations.
+    NoConvergence {
+        /// Iterations taken.
+        iterations: usize,
+    },
+}
+
+impl fmt::Display for StepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StepError::Singular => write!(f, "the implicit step's Newton matrix is singular"),
+            StepError::NoConvergence { iterations } => {
+                write!(f, "Newton's method did not converge in {iterations} iterations")
+            }
+        }
+    }
+}
+
+impl std::error::Error for StepError {}
+
+/// A force model `a(x, v, t)`, per unit mass.
+pub trait Force<V> {
+    /// The acceleration `a(x, v, t)`.
+    fn accel(&self, x: &V, v: &V, t: f64) -> V;
+
+    /// Solves `(I − cx·∂a/∂x − cv·∂a/∂v)·y = r`, Jacobians taken at `(x, v, t)`.
+    ///
+    /// This is the only linear algebra an implicit step needs: every implicit
+    /// method here is Newton's method on an unknown `u` with
+    /// `x₊ = x̂ + cx·u`, `v₊ = v̂ + cv·u`.
+    fn solve_linearised(&self, x: &V, v: &V, t: f64, cx: f64, cv: f64, r: &V)
+    -> Result<V, StepError>;
+
+    /// True when `a` is affine in `(x, v)`: one Newton iteration is then exact.
+    fn is_linear(&self) -> bool {
+        false
+    }
+
+    /// True when `a` does not depend on `v`: Newmark with β = 0 is then explicit.
+    fn is_velocity_free(&self) -> bool {
+        false
+    }
+}
+
+/// The linear test force of the notes on one degree of freedom: `a = a₀ − K·x − D·v`.
+///
+/// With `a₀ = 0` and Δt = 1 it gives the amplification matrix at `Ω = √K`,
+/// `δ = D`; with `K = D = 0` it is the constant-acceleration test equation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinearForce {
+    /// Constant part of the acceleration, `a₀`.
+    pub a0: f64,
+    /// Stiffness per unit mass, `K = −∂a/∂x`.
+    pub k: f64,
+    /// Damping per unit mass, `D = −∂a/∂v`.
+    pub d: f64,
+}
+
+impl LinearForce {
+    /// `a = −K·x − D·v`.
+    pub fn spring(k: f64, d: f64) -> Self {
+        LinearForce { a0: 0.0, k, d }
+    }
+    /// `a = a₀`, constant (gravity).
+    pub fn constant(a0: f64) -> Self {
+        LinearForce { a0, k: 0.0, d: 0.0 }
+    }
+}
+
+impl Force<f64> for LinearForce {
+    #[inline]
+    fn accel(&self, x: &f64, v: &f64, _t: f64) -> f64 {
+        self.a0 - self.k * x - self.d * v
+    }
+    #[inline]
+    fn solve_linearised(
+        &self,
+        _x: &f64,
+        _v: &f64,
+        _t: f64,
+        cx: f64,
+        cv: f64,
+        r: &f64,
+    ) -> Result<f64, StepError> {
+        let m = 1.0 + cx * self.k + cv * self.d;
+        if m == 0.0 || !m.is_finite() {
+            return Err(StepError::Singular);
+        }
+        Ok(r / m)
+    }
+    fn is_linear(&self) -> bool {
+        true
+    }
+    fn is_velocity_free(&self) -> bool {
+        self.d == 0.0
+    }
+}
+
+/// The same linear force applied to every component of a [`DVector`]
+/// (independent, identical oscillators).
+impl Force<DVector> for LinearForce {
+    fn accel(&self, x: &DVector, v: &DVector, t: f64) -> DVector {
+        DVector(x.0.iter().zip(&v.0).map(|(x, v)| self.accel(x, v, t)).collect())
+    }
+    fn solve_linearised(
+        &self,
+        x: &DVector,
+        v: &DVector,
+        t: f64,
+        cx: f64,
+        cv: f64,
+        r: &DVector,
+    ) -> Result<DVector, StepError> {
+        let mut out = r.clone();
+        for (i, ri) in r.0.iter().enumerate() {
+            out.0[i] = self.solve_linearised(&x.0[i], &v.0[i], t, cx, cv, ri)?;
+        }
+        Ok(out)
+    }
+    fn is_linear(&self) -> bool {
+        true
+    }
+    fn is_velocity_free(&self) -> bool {
+        self.d == 0.0
+    }
+}
+
+/// Counts the force evaluations and linear solves a method makes.
+///
+/// Cost is measured from the step code, not declared beside it.
+#[derive(Debug)]
+pub struct Counted<'a, F> {
+    inner: &'a F,
+    evaluations: std::cell::Cell<u64>,
+    solves: std::cell::Cell<u64>,
+}
+
+impl<'a, F> Counted<'a, F> {
+    /// Wraps `inner` with zeroed counters.
+    pub fn new(inner: &'a F) -> Self {
+        Counted { inner, evaluations: 0.into(), solves: 0.into() }
+    }
+    /// Force evaluations so far.
+    pub fn evaluations(&self) -> u64 {
+        self.evaluations.get()
+    }
+    /// Linear solves so far.
+    pub fn solves(&self) -> u64 {
+        self.solves.get()
+    }
+}
+
+impl<V, F: Force<V>> Force<V> for Counted<'_, F> {
+    fn accel(&self, x: &V, v: &V, t: f64) -> V {
+        self.evaluations.set(self.evaluations.get() + 1);
+        self.inner.accel(x, v, t)
+    }
+    fn solve_linearised(
+        &self,
+        x: &V,
+        v: &V,
+        t: f64,
+        cx: f64,
+        cv: f64,
+        r: &V,
+    ) -> Result<V, StepError> {
+        self.solves.set(self.solves.get() + 1);
+        self.inner.solve_linearised(x, v, t, cx, cv, r)
+    }
+    fn is_linear(&self) -> bool {
+        self.inner.is_linear()
+    }
+    fn is_velocity_free(&self) -> bool {
+        self.inner.is_velocity_free()
+    }
+}
