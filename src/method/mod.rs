@@ -309,6 +309,9 @@ impl FromStr for Method {
                 *slot = Some(parse_value(key, value)?);
             }
             return match (beta, gamma) {
+                (Some(_), Some(gamma)) if gamma == 0.0 => Err(SpecError(format!(
+                    "parameter 'gamma' must be > 0 in '{spec}' (γ = 0 has no velocity coupling; every γ < 1/2 is unstable anyway)"
+                ))),
                 (Some(beta), Some(gamma)) => Ok(Method::Newmark(Newmark { beta, gamma })),
                 (None, _) => Err(SpecError(format!("missing parameter 'beta' in '{spec}'"))),
                 (_, None) => Err(SpecError(format!("missing parameter 'gamma' in '{spec}'"))),

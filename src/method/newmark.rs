@@ -6,8 +6,19 @@
 //! v₊ = v + Δt·[(1 − γ)·a + γ·a₊]
 //! ```
 //!
-//! Solved for the unknown `a₊` by the shared Newton stage; explicit when β = 0
-//! and the force does not depend on velocity.
+//! Solved for the unknown `v₊` by the shared Newton stage (γ > 0). Eliminating
+//! `a₊ = (v₊ − v − Δt(1 − γ)a)/(γΔt)` gives
+//!
+//! ```text
+//! x₊ = x + Δt(1 − β/γ)·v + Δt²(γ/2 − β)/γ·a + (βΔt/γ)·v₊
+//! v₊ = v + Δt(1 − γ)·a + γΔt·a(x₊, v₊)
+//! ```
+//!
+//! Why this form and not the textbook one in `a₊`: there `x₊` is a sum of
+//! terms of size Ω² that cancel to a result of size 1, costing `2·log₁₀ Ω`
+//! digits (Ω = 1e4 already gave ρ = 1 + 1e-9 for β = 1/4); here the `a` term
+//! vanishes for β = γ/2 and `v₊` comes out of a division.
+//! Explicit when β = 0 and the force does not depend on velocity.
 
 use super::newton::ImplicitStage;
 use super::{Integrator, MethodInfo, Solve, State};
@@ -18,7 +29,7 @@ use crate::model::{Force, StepError, Vector};
 pub struct Newmark {
     /// Weight of `a₊` in the position update.
     pub beta: f64,
-    /// Weight of `a₊` in the velocity update.
+    /// Weight of `a₊` in the velocity update, > 0.
     pub gamma: f64,
 }
 
@@ -102,15 +113,18 @@ impl Integrator for Newmark {
         let a = state.accel_now(force);
         let Newmark { beta, gamma } = *self;
         let stage = ImplicitStage {
-            x_hat: &state.x.plus(&[(dt, &state.v), (0.5 * dt * dt * (1.0 - 2.0 * beta), &a)]),
-            cx: beta * dt * dt,
-            v_hat: &state.v.plus(&[(dt * (1.0 - gamma), &a)]),
-            cv: gamma * dt,
-            b: &a.zeros_like(),
-            s: 1.0,
+            x_hat: &state.x.plus(&[
+                (dt * (1.0 - beta / gamma), &state.v),
+                (dt * dt * (0.5 * gamma - beta) / gamma, &a),
+            ]),
+            cx: beta * dt / gamma,
+            v_hat: &state.v.zeros_like(),
+            cv: 1.0,
+            b: &state.v.plus(&[(dt * (1.0 - gamma), &a)]),
+            s: gamma * dt,
             t: state.t + dt,
         };
-        let end = stage.solve(force, a.clone())?;
+        let end = stage.solve(force, state.v.plus(&[(dt, &a)]))?;
         state.set(end.x, end.v, Some(end.a), dt);
         Ok(())
     }

@@ -41,7 +41,7 @@ impl<V: Vector> ImplicitStage<'_, V> {
         (self.x_hat.plus(&[(self.cx, u)]), self.v_hat.plus(&[(self.cv, u)]))
     }
 
-    /// Solves the stage by Newton's method from `guess`.
+    /// Solves the stage by Newton's method from `guess` (ignored for a linear force).
     ///
     /// For a linear force one iteration is exact, so exactly one is taken
     /// (no convergence test that round-off at large stiffness could fail).
@@ -55,7 +55,11 @@ impl<V: Vector> ImplicitStage<'_, V> {
             return Ok(StageSolution { x, v, a });
         }
         let linear = force.is_linear();
-        let mut u = guess;
+        // For a linear force, Newton from u = 0 is the direct solve
+        // u = J⁻¹·(b + s·a(x̂, v̂)): one division, no difference of large
+        // numbers (a predictor guess of size Ω² would cancel against the
+        // update and cost digits at large stiffness).
+        let mut u = if linear { guess.zeros_like() } else { guess };
         let mut converged = false;
         for iteration in 0..=MAX_NEWTON_ITERATIONS {
             let (x, v) = self.end_state(&u);
