@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-use super::exact::{exact_oscillates, exact_propagator};
+use super::exact::{exact_oscillates, step_error};
 use super::spectrum::{Class, spectrum};
 use crate::method::{Integrator, Method, Solve, State};
 use crate::model::{Counted, LinearForce};
@@ -24,7 +24,7 @@ pub struct Verdict {
     pub period_error: Option<f64>,
     /// Algorithmic damping ratio `−ln ρ/θ`.
     pub damping_ratio: Option<f64>,
-    /// One-step error `max_ij |G − e^{AΔt}|_ij` per unit state.
+    /// One-step error against the exact propagator (see [`super::step_error`]).
     pub step_error: f64,
     /// Force evaluations per step (measured on the step code, steady state).
     pub force_evaluations: u64,
@@ -63,7 +63,6 @@ pub fn cost_per_step<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64)
 
 /// Judges `methods` at `(Ω, δ)` with tolerance `tol`.
 pub fn advise(methods: &[Method], omega: f64, delta: f64, tol: f64) -> Advice {
-    let exact = exact_propagator(omega, delta);
     let oscillates = exact_oscillates(omega, delta);
     let mut verdicts: Vec<Verdict> = methods
         .iter()
@@ -84,12 +83,6 @@ pub fn advise(methods: &[Method], omega: f64, delta: f64, tol: f64) -> Advice {
             };
             let Ok(s) = spectrum(m, omega, delta) else { return base };
             let class = s.class(tol);
-            let mut step_error = 0.0_f64;
-            for i in 0..2 {
-                for j in 0..2 {
-                    step_error = step_error.max((s.matrix[i][j] - exact[i][j]).abs());
-                }
-            }
             Verdict {
                 class,
                 stable: class != Class::Unstable,
@@ -98,7 +91,7 @@ pub fn advise(methods: &[Method], omega: f64, delta: f64, tol: f64) -> Advice {
                     && (class == Class::StableOscillating) == oscillates,
                 period_error: s.period_error,
                 damping_ratio: s.damping_ratio,
-                step_error,
+                step_error: step_error(&s.matrix, omega, delta),
                 ..base
             }
         })

@@ -33,3 +33,23 @@ pub fn exact_propagator(omega: f64, delta: f64) -> Mat2 {
 pub fn exact_oscillates(omega: f64, delta: f64) -> bool {
     delta < 2.0 * omega
 }
+
+/// The one-step error of `G` against the exact propagator in the natural
+/// units of the motion: `max_ij |S⁻¹(G − e^{AΔt})S|_ij` with
+/// `S = diag(1, ω)`, `ω = max(Ω, δ)` (1 when both vanish).
+///
+/// The scaling makes the error `O(ω^{p+1})` for a method of order `p`:
+/// without it `x` and `v = dx/dt` are in different units and `A`'s entries
+/// (1 and Ω²) scale differently, mixing orders.
+pub fn step_error(g: &Mat2, omega: f64, delta: f64) -> f64 {
+    let e = exact_propagator(omega, delta);
+    let w = if omega.max(delta) > 0.0 { omega.max(delta) } else { 1.0 };
+    let s = [1.0, w];
+    let mut err = 0.0_f64;
+    for i in 0..2 {
+        for j in 0..2 {
+            err = err.max(((g[i][j] - e[i][j]) * s[j] / s[i]).abs());
+        }
+    }
+    err
+}

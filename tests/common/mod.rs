@@ -1,0 +1,49 @@
+//! Closed forms from the theory, computed independently of steplab's code.
+#![allow(dead_code)]
+
+use num_complex::Complex64;
+
+/// A real root of `p` in `[lo, hi]` (sign change required), by bisection.
+pub fn root(p: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    assert!(p(lo) * p(hi) < 0.0, "no sign change in [{lo}, {hi}]");
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if p(lo) * p(mid) <= 0.0 { hi = mid } else { lo = mid }
+    }
+    0.5 * (lo + hi)
+}
+
+/// Stability polynomial of an explicit RK method of order = stages ≤ 4: Σ_{k≤s} z^k/k!.
+pub fn taylor(z: Complex64, s: u32) -> Complex64 {
+    let mut term = Complex64::new(1.0, 0.0);
+    let mut sum = term;
+    for k in 1..=s {
+        term = term * z / k as f64;
+        sum += term;
+    }
+    sum
+}
+
+/// Largest |λ| of λ² − a1·λ + a2 = 0.
+pub fn rho_quadratic(a1: f64, a2: f64) -> f64 {
+    let disc = Complex64::new(a1 * a1 / 4.0 - a2, 0.0).sqrt();
+    let half = Complex64::new(a1 / 2.0, 0.0);
+    (half + disc).norm().max((half - disc).norm())
+}
+
+/// ρ of undamped Newmark (β, γ): λ² − A₁λ + A₂ with
+/// A₁ = 2 − (γ + 1/2)Ω²/(1 + βΩ²), A₂ = 1 − (γ − 1/2)Ω²/(1 + βΩ²).
+pub fn newmark_rho(beta: f64, gamma: f64, omega: f64) -> f64 {
+    let w2 = omega * omega / (1.0 + beta * omega * omega);
+    rho_quadratic(2.0 - (gamma + 0.5) * w2, 1.0 - (gamma - 0.5) * w2)
+}
+
+/// ρ of symplectic Euler / leapfrog / central difference on x'' = −Ω²x: λ² − (2 − Ω²)λ + 1.
+pub fn symplectic_rho(omega: f64) -> f64 {
+    rho_quadratic(2.0 - omega * omega, 1.0)
+}
+
+/// Relative closeness.
+pub fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * b.abs().max(f64::MIN_POSITIVE)
+}
