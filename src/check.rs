@@ -19,8 +19,8 @@ use std::fmt;
 use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
-use crate::analysis::{LimitOptions, Limits, amplification_matrix, limits};
 use crate::analysis::{DEFAULT_MAX, DEFAULT_TOLERANCE, Limit};
+use crate::analysis::{LimitOptions, Limits, amplification_matrix, limits};
 use crate::method::{Integrator, Method};
 
 /// Default relative tolerance between an expected and a measured limit.
@@ -130,7 +130,11 @@ pub struct CheckSpec {
 }
 
 fn line_of(text: &str, offset: usize) -> usize {
-    text[..offset.min(text.len())].bytes().filter(|b| *b == b'\n').count() + 1
+    text[..offset.min(text.len())]
+        .bytes()
+        .filter(|b| *b == b'\n')
+        .count()
+        + 1
 }
 
 /// Parses a spec; `file` only names the file in errors.
@@ -149,7 +153,10 @@ pub fn parse_spec(text: &str, file: &str) -> Result<CheckSpec, SpecFileError> {
     let positive = |v: &Option<Spanned<f64>>, key: &str, default: f64| match v {
         None => Ok(default),
         Some(s) if s.get_ref().is_finite() && *s.get_ref() > 0.0 => Ok(*s.get_ref()),
-        Some(s) => Err(at(Some(s.span()), format!("'{key}' must be a finite number > 0"))),
+        Some(s) => Err(at(
+            Some(s.span()),
+            format!("'{key}' must be a finite number > 0"),
+        )),
     };
     let tolerance = positive(&raw.tolerance, "tolerance", DEFAULT_CHECK_TOLERANCE)?;
     let options = LimitOptions {
@@ -182,11 +189,18 @@ pub fn parse_spec(text: &str, file: &str) -> Result<CheckSpec, SpecFileError> {
                 _ => {
                     return Err(at(
                         Some(value.span()),
-                        format!("key '{}': expected a number ≥ 0 or \"unbounded\"", quantity.key()),
+                        format!(
+                            "key '{}': expected a number ≥ 0 or \"unbounded\"",
+                            quantity.key()
+                        ),
                     ));
                 }
             };
-            expectations.push(Expectation { method, quantity, expected: Expected::Limit(limit) });
+            expectations.push(Expectation {
+                method,
+                quantity,
+                expected: Expected::Limit(limit),
+            });
         }
         if let Some(holds) = e.area_preserving {
             expectations.push(Expectation {
@@ -205,7 +219,11 @@ pub fn parse_spec(text: &str, file: &str) -> Result<CheckSpec, SpecFileError> {
             ));
         }
     }
-    Ok(CheckSpec { tolerance, options, expectations })
+    Ok(CheckSpec {
+        tolerance,
+        options,
+        expectations,
+    })
 }
 
 /// The largest `|det G(Ω, 0) − 1|` over [`AREA_SAMPLES`] Ω in `[1e-3, max]`,
@@ -276,7 +294,10 @@ pub fn run(spec: &CheckSpec) -> Vec<Outcome> {
                         Quantity::DeltaStable => l.delta_stable,
                         _ => l.delta_monotone,
                     };
-                    (Measured::Limit(measured), limits_agree(expected, measured, spec.tolerance))
+                    (
+                        Measured::Limit(measured),
+                        limits_agree(expected, measured, spec.tolerance),
+                    )
                 }
                 Expected::Holds(expected) => {
                     let defect = area_defect(&e.method, spec.options.max);
@@ -284,7 +305,11 @@ pub fn run(spec: &CheckSpec) -> Vec<Outcome> {
                     (Measured::Holds { holds, defect }, holds == expected)
                 }
             };
-            Outcome { expectation: e.clone(), measured, pass }
+            Outcome {
+                expectation: e.clone(),
+                measured,
+                pass,
+            }
         })
         .collect()
 }

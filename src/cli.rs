@@ -165,11 +165,15 @@ pub struct ReportArgs {
 }
 
 fn parse_method(text: &str) -> Result<Method, String> {
-    text.parse().map_err(|e: steplab::method::SpecError| e.to_string())
+    text.parse()
+        .map_err(|e: steplab::method::SpecError| e.to_string())
 }
 
 fn parse_number(text: &str) -> Result<f64, String> {
-    let v: f64 = text.trim().parse().map_err(|_| format!("'{text}' is not a number"))?;
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{text}' is not a number"))?;
     if !v.is_finite() {
         return Err(format!("{text} is not finite: give a finite number"));
     }
@@ -198,7 +202,9 @@ fn parse_range(text: &str) -> Result<(f64, f64), String> {
         .ok_or_else(|| format!("'{text}' is not a range: write A:B, e.g. 0:4"))?;
     let (a, b) = (non_negative_finite(a)?, non_negative_finite(b)?);
     if a > b {
-        return Err(format!("range {text} is reversed: write the smaller end first"));
+        return Err(format!(
+            "range {text} is reversed: write the smaller end first"
+        ));
     }
     Ok((a, b))
 }

@@ -6,7 +6,7 @@ use std::io::{self, BufWriter, Write};
 use serde::Serialize;
 use serde_json::json;
 use steplab::analysis::{
-    self, Grid, Interval, LimitOptions, SweepPoint, advise, limits, spectrum, sweep, sweep_counts,
+    self, BuiltinSweep, Grid, Interval, LimitOptions, SweepPoint, advise, limits, spectrum,
 };
 use steplab::check::{self, Expected, Measured, Outcome};
 use steplab::method::{Integrator, Method};
@@ -31,7 +31,10 @@ pub struct Failure {
 impl Failure {
     /// Bad input: exit 2.
     pub fn input(message: impl Into<String>) -> Self {
-        Failure { code: 2, message: message.into() }
+        Failure {
+            code: 2,
+            message: message.into(),
+        }
     }
 }
 
@@ -75,7 +78,14 @@ fn methods(a: MethodsArgs, out: &mut impl Write) -> Result<(), Failure> {
     if a.format == Format::Json {
         return Ok(write_json(out, &infos)?);
     }
-    let mut t = Table::new(vec!["name", "family", "solve", "symplectic", "order", "description"]);
+    let mut t = Table::new(vec![
+        "name",
+        "family",
+        "solve",
+        "symplectic",
+        "order",
+        "description",
+    ]);
     for i in infos {
         t.push(vec![
             i.name,
@@ -91,15 +101,31 @@ fn methods(a: MethodsArgs, out: &mut impl Write) -> Result<(), Failure> {
 
 fn eig(a: EigArgs, out: &mut impl Write) -> Result<(), Failure> {
     let s = spectrum(&a.method, a.omega, a.delta).map_err(|e| {
-        Failure::input(format!("{} cannot step at Ω = {}, δ = {}: {e}", a.method, a.omega, a.delta))
+        Failure::input(format!(
+            "{} cannot step at Ω = {}, δ = {}: {e}",
+            a.method, a.omega, a.delta
+        ))
     })?;
     let g = s.matrix;
     match a.format {
         Format::Json => write_json(out, &s)?,
         Format::Csv => {
             let mut t = Table::new(vec![
-                "method", "omega", "delta", "g00", "g01", "g10", "g11", "eig1_re", "eig1_im",
-                "eig2_re", "eig2_im", "spectral_radius", "det", "period_error", "damping_ratio",
+                "method",
+                "omega",
+                "delta",
+                "g00",
+                "g01",
+                "g10",
+                "g11",
+                "eig1_re",
+                "eig1_im",
+                "eig2_re",
+                "eig2_im",
+                "spectral_radius",
+                "det",
+                "period_error",
+                "damping_ratio",
             ]);
             let o = |x: Option<f64>| x.map_or_else(String::new, exact);
             t.push(vec![
@@ -129,7 +155,12 @@ fn eig(a: EigArgs, out: &mut impl Write) -> Result<(), Failure> {
                     if l.im == 0.0 {
                         num(l.re)
                     } else {
-                        format!("{} {} {}i", num(l.re), if l.im < 0.0 { "-" } else { "+" }, num(l.im.abs()))
+                        format!(
+                            "{} {} {}i",
+                            num(l.re),
+                            if l.im < 0.0 { "-" } else { "+" },
+                            num(l.im.abs())
+                        )
                     }
                 })
                 .collect();
@@ -138,7 +169,16 @@ fn eig(a: EigArgs, out: &mut impl Write) -> Result<(), Failure> {
                 ("method", s.method.clone()),
                 ("omega", num(s.omega)),
                 ("delta", num(s.delta)),
-                ("matrix", format!("[[{}, {}], [{}, {}]]", num(g[0][0]), num(g[0][1]), num(g[1][0]), num(g[1][1]))),
+                (
+                    "matrix",
+                    format!(
+                        "[[{}, {}], [{}, {}]]",
+                        num(g[0][0]),
+                        num(g[0][1]),
+                        num(g[1][0]),
+                        num(g[1][1])
+                    ),
+                ),
                 ("eigenvalues", eigs.join(", ")),
                 ("spectral_radius", num(s.spectral_radius)),
                 ("det", num(s.det)),
@@ -155,32 +195,56 @@ fn eig(a: EigArgs, out: &mut impl Write) -> Result<(), Failure> {
 }
 
 fn all_if_empty(methods: Vec<Method>) -> Vec<Method> {
-    if methods.is_empty() { Method::builtin() } else { methods }
+    if methods.is_empty() {
+        Method::builtin()
+    } else {
+        methods
+    }
 }
 
-fn limits_table(methods: &[Method], options: &LimitOptions, format: Format, out: &mut impl Write) -> Result<(), Failure> {
+fn limits_table(
+    methods: &[Method],
+    options: &LimitOptions,
+    format: Format,
+    out: &mut impl Write,
+) -> Result<(), Failure> {
     let rows: Vec<_> = methods.iter().map(|m| limits(m, options)).collect();
     if format == Format::Json {
         return Ok(write_json(out, &rows)?);
     }
-    let mut t = Table::new(vec!["method", "omega_stable", "delta_stable", "delta_monotone"]);
+    let mut t = Table::new(vec![
+        "method",
+        "omega_stable",
+        "delta_stable",
+        "delta_monotone",
+    ]);
     for l in rows {
-        t.push(vec![l.method, limit(l.omega_stable), limit(l.delta_stable), limit(l.delta_monotone)]);
+        t.push(vec![
+            l.method,
+            limit(l.omega_stable),
+            limit(l.delta_stable),
+            limit(l.delta_monotone),
+        ]);
     }
     Ok(write_table_or_csv(&t, format, out)?)
 }
 
 fn limits_cmd(a: LimitsArgs, out: &mut impl Write) -> Result<(), Failure> {
-    let options = LimitOptions { max: a.max, tolerance: a.tolerance.tolerance };
+    let options = LimitOptions {
+        max: a.max,
+        tolerance: a.tolerance.tolerance,
+    };
     limits_table(&all_if_empty(a.method), &options, a.format, out)
 }
 
 fn sweep_cmd(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
     let n = a.resolution;
     if n == 0 {
-        return Err(Failure::input("--resolution must be at least 1 (e.g. --resolution 400)"));
+        return Err(Failure::input(
+            "--resolution must be at least 1 (e.g. --resolution 400)",
+        ));
     }
-    let points = n.checked_mul(n).unwrap_or(usize::MAX);
+    let points = n.saturating_mul(n);
     let stored = a.format != SweepFormat::Summary;
     let bytes = points.saturating_mul(size_of::<SweepPoint>());
     if stored && bytes > MAX_GRID_BYTES {
@@ -197,18 +261,31 @@ fn sweep_cmd(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
         )));
     }
     let grid = Grid {
-        omega: Interval { lo: a.omega.0, hi: a.omega.1 },
-        delta: Interval { lo: a.delta.0, hi: a.delta.1 },
+        omega: Interval {
+            lo: a.omega.0,
+            hi: a.omega.1,
+        },
+        delta: Interval {
+            lo: a.delta.0,
+            hi: a.delta.1,
+        },
         resolution: n,
     };
-    let tol = a.tolerance.tolerance;
+    let sweeper = BuiltinSweep {
+        grid: &grid,
+        tol: a.tolerance.tolerance,
+    };
     match a.format {
         SweepFormat::Summary => {
             let mut t = Table::new(vec![
-                "method", "points", "unstable", "stable_oscillating", "stable_monotone",
+                "method",
+                "points",
+                "unstable",
+                "stable_oscillating",
+                "stable_monotone",
             ]);
             for m in &a.method {
-                let c = sweep_counts(m, &grid, tol);
+                let c = sweeper.counts(m);
                 t.push(vec![
                     m.name(),
                     points.to_string(),
@@ -223,7 +300,7 @@ fn sweep_cmd(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
             writeln!(out, "method,omega,delta,class,spectral_radius,det")?;
             for m in &a.method {
                 let name = m.name();
-                for p in sweep(m, &grid, tol) {
+                for p in sweeper.points(m) {
                     writeln!(
                         out,
                         "{name},{},{},{},{},{}",
@@ -254,8 +331,8 @@ fn sweep_cmd(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
                     resolution: n,
                     omega: [a.omega.0, a.omega.1],
                     delta: [a.delta.0, a.delta.1],
-                    counts: sweep_counts(m, &grid, tol),
-                    points: sweep(m, &grid, tol),
+                    counts: sweeper.counts(m),
+                    points: sweeper.points(m),
                 })
                 .collect();
             write_json(out, &sweeps)?;
@@ -274,7 +351,9 @@ fn expected_text(e: &Expected) -> String {
 fn measured_text(m: &Measured) -> String {
     match m {
         Measured::Limit(l) => limit(*l),
-        Measured::Holds { holds, defect } => format!("{holds} (max |det G − 1| = {})", num(*defect)),
+        Measured::Holds { holds, defect } => {
+            format!("{holds} (max |det G − 1| = {})", num(*defect))
+        }
     }
 }
 
@@ -293,7 +372,9 @@ fn check_cmd(a: CheckArgs, out: &mut impl Write) -> Result<u8, Failure> {
                 .map(|o| {
                     let value = |m: &Measured| match m {
                         Measured::Limit(l) => json!(l.value()),
-                        Measured::Holds { holds, defect } => json!({"holds": holds, "defect": defect}),
+                        Measured::Holds { holds, defect } => {
+                            json!({"holds": holds, "defect": defect})
+                        }
                     };
                     json!({
                         "method": o.expectation.method.name(),
@@ -307,7 +388,10 @@ fn check_cmd(a: CheckArgs, out: &mut impl Write) -> Result<u8, Failure> {
                     })
                 })
                 .collect();
-            write_json(out, &json!({"tolerance": spec.tolerance, "failed": failed, "outcomes": rows}))?;
+            write_json(
+                out,
+                &json!({"tolerance": spec.tolerance, "failed": failed, "outcomes": rows}),
+            )?;
         }
         _ => {
             let mut t = Table::new(vec!["method", "quantity", "expected", "measured", "result"]);
@@ -323,11 +407,15 @@ fn check_cmd(a: CheckArgs, out: &mut impl Write) -> Result<u8, Failure> {
             t.write_table(out)?;
             writeln!(
                 out,
-                "{} of {} expectations hold (relative tolerance {}){}",
+                "{} of {} expectations hold (relative tolerance {:e}){}",
                 outcomes.len() - failed,
                 outcomes.len(),
                 spec.tolerance,
-                if failed > 0 { format!("; {failed} FAIL") } else { String::new() }
+                if failed > 0 {
+                    format!("; {failed} FAIL")
+                } else {
+                    String::new()
+                }
             )?;
         }
     }
@@ -342,8 +430,16 @@ fn advise_cmd(a: AdviseArgs, out: &mut impl Write) -> Result<(), Failure> {
         return Ok(write_json(out, &advice)?);
     }
     let mut t = Table::new(vec![
-        "rank", "method", "class", "like_exact", "period_error", "damping_ratio", "step_error",
-        "evals", "solves", "solve",
+        "rank",
+        "method",
+        "class",
+        "like_exact",
+        "period_error",
+        "damping_ratio",
+        "step_error",
+        "evals",
+        "solves",
+        "solve",
     ]);
     for (i, v) in advice.verdicts.iter().enumerate() {
         t.push(vec![
@@ -367,7 +463,11 @@ fn advise_cmd(a: AdviseArgs, out: &mut impl Write) -> Result<(), Failure> {
         "Ω = Δt·√K = {}, δ = Δt·D = {}: the exact motion {}.",
         num(omega),
         num(delta),
-        if advice.exact_oscillates { "oscillates (δ < 2Ω)" } else { "decays without oscillating (δ ≥ 2Ω)" }
+        if advice.exact_oscillates {
+            "oscillates (δ < 2Ω)"
+        } else {
+            "decays without oscillating (δ ≥ 2Ω)"
+        }
     )?;
     t.write_table(out)?;
     let best = &advice.verdicts[0];
@@ -376,7 +476,11 @@ fn advise_cmd(a: AdviseArgs, out: &mut impl Write) -> Result<(), Failure> {
             out,
             "recommended: {} (stable, {} like the exact motion, smallest one-step error |G − e^(AΔt)| = {} at {} force evaluations per step)",
             best.method,
-            if advice.exact_oscillates { "oscillates" } else { "decays monotonically" },
+            if advice.exact_oscillates {
+                "oscillates"
+            } else {
+                "decays monotonically"
+            },
             num(best.step_error),
             best.force_evaluations
         )?;
@@ -390,5 +494,10 @@ fn advise_cmd(a: AdviseArgs, out: &mut impl Write) -> Result<(), Failure> {
 }
 
 fn report(_a: ReportArgs, out: &mut impl Write) -> Result<(), Failure> {
-    limits_table(&Method::builtin(), &LimitOptions::default(), Format::Table, out)
+    limits_table(
+        &Method::builtin(),
+        &LimitOptions::default(),
+        Format::Table,
+        out,
+    )
 }

@@ -102,6 +102,84 @@ impl Vector for DVector {
     }
 }
 
+/// `L` independent scalars stepped together: `L` points of a sweep at once.
+///
+/// Elementwise arithmetic on a fixed-size array compiles to SIMD
+/// instructions, so one pass of a method's scalar step code computes `L`
+/// amplification matrices. Bitwise the same as `L` scalar steps.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lanes<const L: usize>(pub [f64; L]);
+
+impl<const L: usize> Vector for Lanes<L> {
+    #[inline]
+    fn zeros_like(&self) -> Self {
+        Lanes([0.0; L])
+    }
+    #[inline]
+    fn axpy(&mut self, a: f64, x: &Self) {
+        for (s, xi) in self.0.iter_mut().zip(&x.0) {
+            *s += a * xi;
+        }
+    }
+    #[inline]
+    fn norm_inf(&self) -> f64 {
+        self.0.iter().fold(0.0, |m, c| m.max(c.abs()))
+    }
+    #[inline]
+    fn dim(&self) -> usize {
+        L
+    }
+    #[inline]
+    fn component(&self, i: usize) -> f64 {
+        self.0[i]
+    }
+    #[inline]
+    fn set_component(&mut self, i: usize, value: f64) {
+        self.0[i] = value;
+    }
+}
+
+/// `L` scalar springs side by side, `a_l = −K_l·x_l − D_l·v_l` (see [`Lanes`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpringLanes<const L: usize> {
+    /// Stiffness per lane.
+    pub k: [f64; L],
+    /// Damping per lane.
+    pub d: [f64; L],
+}
+
+impl<const L: usize> Force<Lanes<L>> for SpringLanes<L> {
+    #[inline]
+    fn accel(&self, x: &Lanes<L>, v: &Lanes<L>, _t: f64) -> Lanes<L> {
+        // The same expression as `LinearForce` with a₀ = 0, so lanes match scalars bitwise.
+        Lanes(std::array::from_fn(|l| {
+            0.0 - self.k[l] * x.0[l] - self.d[l] * v.0[l]
+        }))
+    }
+    #[inline]
+    fn solve_linearised(
+        &self,
+        _x: &Lanes<L>,
+        _v: &Lanes<L>,
+        _t: f64,
+        cx: f64,
+        cv: f64,
+        r: &Lanes<L>,
+    ) -> Result<Lanes<L>, StepError> {
+        let m: [f64; L] = std::array::from_fn(|l| 1.0 + cx * self.k[l] + cv * self.d[l]);
+        if m.iter().any(|m| *m == 0.0 || !m.is_finite()) {
+            return Err(StepError::Singular);
+        }
+        Ok(Lanes(std::array::from_fn(|l| r.0[l] / m[l])))
+    }
+    fn is_linear(&self) -> bool {
+        true
+    }
+    fn is_velocity_free(&self) -> bool {
+        self.d.iter().all(|d| *d == 0.0)
+    }
+}
+
 /// Why a step could not be taken.
 #[derive(Clone, Debug, PartialEq)]
 pub enum StepError {
@@ -119,7 +197,10 @@ impl fmt::Display for StepError {
         match self {
             StepError::Singular => write!(f, "the implicit step's Newton matrix is singular"),
             StepError::NoConvergence { iterations } => {
-                write!(f, "Newton's method did not converge in {iterations} iterations")
+                write!(
+                    f,
+                    "Newton's method did not converge in {iterations} iterations"
+                )
             }
         }
     }
@@ -137,8 +218,15 @@ pub trait Force<V> {
     /// This is the only linear algebra an implicit step needs: every implicit
     /// method here is Newton's method on an unknown `u` with
     /// `x₊ = x̂ + cx·u`, `v₊ = v̂ + cv·u`.
-    fn solve_linearised(&self, x: &V, v: &V, t: f64, cx: f64, cv: f64, r: &V)
-    -> Result<V, StepError>;
+    fn solve_linearised(
+        &self,
+        x: &V,
+        v: &V,
+        t: f64,
+        cx: f64,
+        cv: f64,
+        r: &V,
+    ) -> Result<V, StepError>;
 
     /// True when `a` is affine in `(x, v)`: one Newton iteration is then exact.
     fn is_linear(&self) -> bool {
@@ -209,7 +297,12 @@ impl Force<f64> for LinearForce {
 /// (independent, identical oscillators).
 impl Force<DVector> for LinearForce {
     fn accel(&self, x: &DVector, v: &DVector, t: f64) -> DVector {
-        DVector(x.0.iter().zip(&v.0).map(|(x, v)| self.accel(x, v, t)).collect())
+        DVector(
+            x.0.iter()
+                .zip(&v.0)
+                .map(|(x, v)| self.accel(x, v, t))
+                .collect(),
+        )
     }
     fn solve_linearised(
         &self,
@@ -247,7 +340,11 @@ pub struct Counted<'a, F> {
 impl<'a, F> Counted<'a, F> {
     /// Wraps `inner` with zeroed counters.
     pub fn new(inner: &'a F) -> Self {
-        Counted { inner, evaluations: 0.into(), solves: 0.into() }
+        Counted {
+            inner,
+            evaluations: 0.into(),
+            solves: 0.into(),
+        }
     }
     /// Force evaluations so far.
     pub fn evaluations(&self) -> u64 {

@@ -14,7 +14,10 @@ pub struct Table {
 
 impl Table {
     pub fn new(headers: Vec<&'static str>) -> Self {
-        Table { headers, rows: Vec::new() }
+        Table {
+            headers,
+            rows: Vec::new(),
+        }
     }
 
     pub fn push(&mut self, row: Vec<String>) {
@@ -52,9 +55,21 @@ impl Table {
 
     /// RFC 4180 CSV.
     pub fn write_csv(&self, out: &mut impl Write) -> io::Result<()> {
-        writeln!(out, "{}", self.headers.iter().map(|h| csv_cell(h)).collect::<Vec<_>>().join(","))?;
+        writeln!(
+            out,
+            "{}",
+            self.headers
+                .iter()
+                .map(|h| csv_cell(h))
+                .collect::<Vec<_>>()
+                .join(",")
+        )?;
         for r in &self.rows {
-            writeln!(out, "{}", r.iter().map(|c| csv_cell(c)).collect::<Vec<_>>().join(","))?;
+            writeln!(
+                out,
+                "{}",
+                r.iter().map(|c| csv_cell(c)).collect::<Vec<_>>().join(",")
+            )?;
         }
         Ok(())
     }
@@ -74,7 +89,7 @@ pub fn write_json(out: &mut impl Write, value: &impl Serialize) -> io::Result<()
     writeln!(out)
 }
 
-/// A number for a table: 12 decimals without trailing zeros for ordinary
+/// A number for a table: 10 decimals without trailing zeros for ordinary
 /// magnitudes, scientific notation otherwise.
 pub fn num(x: f64) -> String {
     if x.is_nan() {
@@ -88,7 +103,7 @@ pub fn num(x: f64) -> String {
     }
     let a = x.abs();
     if (1e-4..1e7).contains(&a) {
-        let s = format!("{x:.12}");
+        let s = format!("{x:.10}");
         s.trim_end_matches('0').trim_end_matches('.').to_string()
     } else {
         format!("{x:.6e}")

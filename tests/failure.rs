@@ -2,7 +2,9 @@
 //! accelerations, observe) run for many steps just inside and just outside
 //! each predicted limit.
 
-use steplab::analysis::{Limit, LimitOptions, amplification_matrix, eigenvalues_2x2, limits, spectral_radius};
+use steplab::analysis::{
+    Limit, LimitOptions, amplification_matrix, eigenvalues_2x2, limits, spectral_radius,
+};
 use steplab::method::{Integrator, Method};
 use steplab::model::LinearForce;
 
@@ -36,7 +38,10 @@ fn assert_bounded(name: &str, e: &[f64]) {
     let first = window_max(&e[..n / 10]);
     let last = window_max(&e[n - n / 10..]);
     assert!(e.iter().all(|x| x.is_finite()), "{name}: not finite");
-    assert!(last <= 1.05 * first, "{name}: energy grows inside the limit ({first} → {last})");
+    assert!(
+        last <= 1.05 * first,
+        "{name}: energy grows inside the limit ({first} → {last})"
+    );
 }
 
 /// The measured growth rate of the energy over the second half equals ρ(G)²ⁿ.
@@ -54,7 +59,9 @@ fn assert_grows_as_predicted(name: &str, e: &[f64], rho: f64) {
 }
 
 fn rho_at(method: &Method, omega: f64, delta: f64) -> f64 {
-    spectral_radius(&eigenvalues_2x2(&amplification_matrix(method, omega, delta).unwrap()))
+    spectral_radius(&eigenvalues_2x2(
+        &amplification_matrix(method, omega, delta).unwrap(),
+    ))
 }
 
 #[test]
@@ -62,13 +69,18 @@ fn oscillator_just_inside_stays_bounded_and_just_outside_grows_as_rho_n() {
     let k = 4.0; // √K = 2, so Δt = Ω/2.
     let mut tested = 0;
     for method in Method::builtin() {
-        let Limit::Finite(limit) = limits(&method, &LimitOptions::default()).omega_stable else { continue };
+        let Limit::Finite(limit) = limits(&method, &LimitOptions::default()).omega_stable else {
+            continue;
+        };
         if limit == 0.0 {
             continue;
         }
         let name = method.name();
         let inside = run(&method, k, 0.0, 0.995 * limit / 2.0, 100_000);
-        assert_bounded(&format!("{name} at 0.995·Ω_crit"), &inside.iter().map(|s| energy(k, *s)).collect::<Vec<_>>());
+        assert_bounded(
+            &format!("{name} at 0.995·Ω_crit"),
+            &inside.iter().map(|s| energy(k, *s)).collect::<Vec<_>>(),
+        );
         let rho = rho_at(&method, 1.005 * limit, 0.0);
         let outside = run(&method, k, 0.0, 1.005 * limit / 2.0, steps_for(rho));
         assert_grows_as_predicted(
@@ -78,7 +90,10 @@ fn oscillator_just_inside_stays_bounded_and_just_outside_grows_as_rho_n() {
         );
         tested += 1;
     }
-    assert_eq!(tested, 7, "rk3, rk4, symplectic-euler, leapfrog, central-difference, linear-acceleration, fox-goodwin");
+    assert_eq!(
+        tested, 7,
+        "rk3, rk4, symplectic-euler, leapfrog, central-difference, linear-acceleration, fox-goodwin"
+    );
 }
 
 #[test]
@@ -87,7 +102,10 @@ fn forward_euler_grows_at_every_step_size() {
     let fe: Method = "forward-euler".parse().unwrap();
     for omega in [0.01f64, 0.1, 1.0] {
         let rho = (1.0 + omega * omega).sqrt();
-        let e: Vec<f64> = run(&fe, 1.0, 0.0, omega, steps_for(rho)).iter().map(|s| energy(1.0, *s)).collect();
+        let e: Vec<f64> = run(&fe, 1.0, 0.0, omega, steps_for(rho))
+            .iter()
+            .map(|s| energy(1.0, *s))
+            .collect();
         assert_grows_as_predicted(&format!("forward-euler at Ω = {omega}"), &e, rho);
     }
 }
@@ -101,24 +119,48 @@ fn damping_just_inside_decays_and_just_outside_grows() {
         let name = method.name();
         if let Limit::Finite(limit) = l.delta_stable {
             let kinetic = |s: &(f64, f64)| 0.5 * s.1 * s.1;
-            let inside: Vec<f64> = run(&method, 0.0, d, 0.995 * limit / 2.0, 20_000).iter().map(kinetic).collect();
+            let inside: Vec<f64> = run(&method, 0.0, d, 0.995 * limit / 2.0, 20_000)
+                .iter()
+                .map(kinetic)
+                .collect();
             assert_bounded(&format!("{name} at 0.995·δ_stable"), &inside);
             let rho = rho_at(&method, 0.0, 1.005 * limit);
-            let outside: Vec<f64> = run(&method, 0.0, d, 1.005 * limit / 2.0, steps_for(rho)).iter().map(kinetic).collect();
+            let outside: Vec<f64> = run(&method, 0.0, d, 1.005 * limit / 2.0, steps_for(rho))
+                .iter()
+                .map(kinetic)
+                .collect();
             assert_grows_as_predicted(&format!("{name} at 1.005·δ_stable"), &outside, rho);
             tested += 1;
         }
         if let Limit::Finite(limit) = l.delta_monotone {
             // Monotone: the velocity decays without changing sign.
-            let v_in: Vec<f64> = run(&method, 0.0, d, 0.995 * limit / 2.0, 40).iter().map(|s| s.1).collect();
-            assert!(v_in.iter().all(|v| *v >= 0.0) && v_in[0] > 0.0, "{name}: velocity changes sign inside δ_monotone");
-            assert!(v_in.windows(2).all(|w| w[1] <= w[0]), "{name}: not monotone inside δ_monotone");
-            let v_out: Vec<f64> = run(&method, 0.0, d, 1.005 * limit / 2.0, 40).iter().map(|s| s.1).collect();
+            let v_in: Vec<f64> = run(&method, 0.0, d, 0.995 * limit / 2.0, 40)
+                .iter()
+                .map(|s| s.1)
+                .collect();
+            assert!(
+                v_in.iter().all(|v| *v >= 0.0) && v_in[0] > 0.0,
+                "{name}: velocity changes sign inside δ_monotone"
+            );
+            assert!(
+                v_in.windows(2).all(|w| w[1] <= w[0]),
+                "{name}: not monotone inside δ_monotone"
+            );
+            let v_out: Vec<f64> = run(&method, 0.0, d, 1.005 * limit / 2.0, 40)
+                .iter()
+                .map(|s| s.1)
+                .collect();
             // Beyond: the velocity flips sign (r < 0) or grows (r > 1, RK4, whose R(−δ) > 0 everywhere).
             let flips = v_out.iter().any(|v| *v < 0.0);
             let grows = v_out.windows(2).any(|w| w[1].abs() > w[0].abs());
-            assert!(flips || grows, "{name}: velocity still decays monotonically beyond δ_monotone");
+            assert!(
+                flips || grows,
+                "{name}: velocity still decays monotonically beyond δ_monotone"
+            );
         }
     }
-    assert_eq!(tested, 5, "forward-euler, rk3, rk4, symplectic-euler, leapfrog");
+    assert_eq!(
+        tested, 5,
+        "forward-euler, rk3, rk4, symplectic-euler, leapfrog"
+    );
 }

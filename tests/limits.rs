@@ -21,11 +21,16 @@ fn value(l: Limit) -> f64 {
 
 fn assert_limit(l: Limit, expected: f64, what: &str) {
     let v = value(l);
-    assert!((v - expected).abs() <= 1e-9 * expected.max(1.0), "{what}: measured {v}, theory {expected}");
+    assert!(
+        (v - expected).abs() <= 1e-9 * expected.max(1.0),
+        "{what}: measured {v}, theory {expected}"
+    );
 }
 
 fn rho(method: &Method, omega: f64, delta: f64) -> f64 {
-    spectral_radius(&eigenvalues_2x2(&amplification_matrix(method, omega, delta).unwrap()))
+    spectral_radius(&eigenvalues_2x2(
+        &amplification_matrix(method, omega, delta).unwrap(),
+    ))
 }
 
 /// RK3's stability polynomial on the real axis: 1 + z + z²/2 + z³/6.
@@ -40,11 +45,18 @@ fn r4(z: f64) -> f64 {
 #[test]
 fn forward_euler_is_unconditionally_unstable_on_oscillation() {
     let l = limits(&m("forward-euler"), &LimitOptions::default());
-    assert_eq!(l.omega_stable, Limit::Finite(0.0), "must be exactly 0, not a round-off artefact");
+    assert_eq!(
+        l.omega_stable,
+        Limit::Finite(0.0),
+        "must be exactly 0, not a round-off artefact"
+    );
     // ρ = |1 + iΩ| = √(1 + Ω²) > 1 for every Ω > 0.
     for omega in [1e-4, 0.1, 1.0, 10.0, 1e8] {
         let r = rho(&m("forward-euler"), omega, 0.0);
-        assert!(common::close(r, (1.0 + omega * omega).sqrt(), 1e-12), "Ω={omega}: ρ={r}");
+        assert!(
+            common::close(r, (1.0 + omega * omega).sqrt(), 1e-12),
+            "Ω={omega}: ρ={r}"
+        );
         assert!(r > 1.0);
     }
 }
@@ -59,7 +71,10 @@ fn backward_euler_is_stable_and_damps() {
     // ρ = 1/|1 − iΩ| = 1/√(1 + Ω²) < 1.
     for omega in [1e-3, 0.5, 2.0, 100.0, 1e8] {
         let r = rho(&be, omega, 0.0);
-        assert!(common::close(r, 1.0 / (1.0 + omega * omega).sqrt(), 1e-10), "Ω={omega}: ρ={r}");
+        assert!(
+            common::close(r, 1.0 / (1.0 + omega * omega).sqrt(), 1e-10),
+            "Ω={omega}: ρ={r}"
+        );
         assert!(r < 1.0);
     }
 }
@@ -74,7 +89,10 @@ fn trapezoidal_is_stable_without_damping() {
     assert_limit(l.delta_monotone, 2.0, "trapezoidal delta_monotone");
     for omega in [1e-8, 0.3, 1.0, 7.0, 1e3, 1e8] {
         let r = rho(&tr, omega, 0.0);
-        assert!((r - 1.0).abs() <= 4.0 * f64::EPSILON, "Ω={omega}: ρ={r} must be 1");
+        assert!(
+            (r - 1.0).abs() <= 4.0 * f64::EPSILON,
+            "Ω={omega}: ρ={r} must be 1"
+        );
     }
 }
 
@@ -98,7 +116,14 @@ fn oscillation_limits_match_closed_forms() {
 #[test]
 fn newmark_unconditionally_stable_in_the_wedge() {
     // 2β ≥ γ ≥ 1/2.
-    for (beta, gamma) in [(0.25, 0.5), (0.3, 0.6), (0.5, 0.5), (0.5, 0.8), (0.36, 0.7), (0.3025, 0.6)] {
+    for (beta, gamma) in [
+        (0.25, 0.5),
+        (0.3, 0.6),
+        (0.5, 0.5),
+        (0.5, 0.8),
+        (0.36, 0.7),
+        (0.3025, 0.6),
+    ] {
         let n = Method::Newmark(Newmark { beta, gamma });
         assert_eq!(
             limits(&n, &LimitOptions::default()).omega_stable,
@@ -106,7 +131,10 @@ fn newmark_unconditionally_stable_in_the_wedge() {
             "β={beta}, γ={gamma}"
         );
         for omega in [0.5, 5.0, 1e3, 1e8] {
-            assert!(is_stable(&n, omega, 0.0, 1e-12), "β={beta}, γ={gamma}, Ω={omega}");
+            assert!(
+                is_stable(&n, omega, 0.0, 1e-12),
+                "β={beta}, γ={gamma}, Ω={omega}"
+            );
         }
     }
 }
@@ -127,8 +155,15 @@ fn newmark_critical_omega_is_one_over_sqrt_gamma_half_minus_beta() {
     ] {
         let n = Method::Newmark(Newmark { beta, gamma });
         let theory = 1.0 / (gamma / 2.0 - beta).sqrt();
-        assert_limit(limits(&n, &LimitOptions::default()).omega_stable, theory, &format!("β={beta}, γ={gamma}"));
-        assert_eq!(Newmark { beta, gamma }.omega_crit_closed_form(), Some(theory));
+        assert_limit(
+            limits(&n, &LimitOptions::default()).omega_stable,
+            theory,
+            &format!("β={beta}, γ={gamma}"),
+        );
+        assert_eq!(
+            Newmark { beta, gamma }.omega_crit_closed_form(),
+            Some(theory)
+        );
     }
 }
 
@@ -137,7 +172,11 @@ fn newmark_with_gamma_below_half_is_unstable_for_every_step() {
     // A₂ = det G = 1 + (1/2 − γ)Ω²/(1 + βΩ²) > 1: negative algorithmic damping.
     for (beta, gamma) in [(0.25, 0.4), (0.0, 0.3), (0.5, 0.45)] {
         let n = Method::Newmark(Newmark { beta, gamma });
-        assert_eq!(limits(&n, &LimitOptions::default()).omega_stable, Limit::Finite(0.0), "β={beta}, γ={gamma}");
+        assert_eq!(
+            limits(&n, &LimitOptions::default()).omega_stable,
+            Limit::Finite(0.0),
+            "β={beta}, γ={gamma}"
+        );
     }
 }
 
@@ -155,7 +194,11 @@ fn damping_limits_match_closed_forms() {
     let rk3_monotone = -root(r3, -2.0, -1.0);
     assert!((rk3_stable - 2.512745326618).abs() < 1e-11);
     assert_limit(rk3.delta_stable, rk3_stable, "rk3 delta_stable");
-    assert_limit(rk3.delta_monotone, rk3_monotone, "rk3 delta_monotone (real root of 1 + z + z²/2 + z³/6)");
+    assert_limit(
+        rk3.delta_monotone,
+        rk3_monotone,
+        "rk3 delta_monotone (real root of 1 + z + z²/2 + z³/6)",
+    );
     // RK4: R(−δ) = 1 bounds the real interval; R > 0 on the whole real axis,
     // so monotone decay lasts exactly as long as stability.
     let rk4 = limits(&m("rk4"), &LimitOptions::default());
@@ -165,7 +208,12 @@ fn damping_limits_match_closed_forms() {
     assert_limit(rk4.delta_stable, rk4_stable, "rk4 delta_stable");
     assert_limit(rk4.delta_monotone, rk4_stable, "rk4 delta_monotone");
     // Newmark γ = 1/2 on a = −Dv: r = (1 − δ/2)/(1 + δ/2).
-    for spec in ["newmark-average-acceleration", "central-difference", "fox-goodwin", "linear-acceleration"] {
+    for spec in [
+        "newmark-average-acceleration",
+        "central-difference",
+        "fox-goodwin",
+        "linear-acceleration",
+    ] {
         let l = limits(&m(spec), &LimitOptions::default());
         assert_eq!(l.delta_stable, Limit::Unbounded, "{spec}");
         assert_limit(l.delta_monotone, 2.0, spec);
@@ -181,18 +229,42 @@ fn both_sides_of_every_finite_limit() {
         if let Limit::Finite(w) = l.omega_stable
             && w > 0.0
         {
-            assert!(is_stable(&method, w * (1.0 - 1e-6), 0.0, tol), "{name}: stable just inside Ω={w}");
-            assert!(!is_stable(&method, w * (1.0 + 1e-6), 0.0, tol), "{name}: unstable just outside Ω={w}");
-            assert!(is_stable(&method, 1e-8, 0.0, tol), "{name}: stable at Ω = 1e-8");
-            assert!(!is_stable(&method, 1e8, 0.0, tol), "{name}: unstable at Ω = 1e8");
+            assert!(
+                is_stable(&method, w * (1.0 - 1e-6), 0.0, tol),
+                "{name}: stable just inside Ω={w}"
+            );
+            assert!(
+                !is_stable(&method, w * (1.0 + 1e-6), 0.0, tol),
+                "{name}: unstable just outside Ω={w}"
+            );
+            assert!(
+                is_stable(&method, 1e-8, 0.0, tol),
+                "{name}: stable at Ω = 1e-8"
+            );
+            assert!(
+                !is_stable(&method, 1e8, 0.0, tol),
+                "{name}: unstable at Ω = 1e8"
+            );
         }
         if let Limit::Finite(d) = l.delta_stable {
-            assert!(is_stable(&method, 0.0, d * (1.0 - 1e-6), tol), "{name}: stable inside δ={d}");
-            assert!(!is_stable(&method, 0.0, d * (1.0 + 1e-6), tol), "{name}: unstable outside δ={d}");
+            assert!(
+                is_stable(&method, 0.0, d * (1.0 - 1e-6), tol),
+                "{name}: stable inside δ={d}"
+            );
+            assert!(
+                !is_stable(&method, 0.0, d * (1.0 + 1e-6), tol),
+                "{name}: unstable outside δ={d}"
+            );
         }
         if let Limit::Finite(d) = l.delta_monotone {
-            assert!(is_monotone(&method, 0.0, d * (1.0 - 1e-6), tol), "{name}: monotone inside δ={d}");
-            assert!(!is_monotone(&method, 0.0, d * (1.0 + 1e-6), tol), "{name}: not monotone outside δ={d}");
+            assert!(
+                is_monotone(&method, 0.0, d * (1.0 - 1e-6), tol),
+                "{name}: monotone inside δ={d}"
+            );
+            assert!(
+                !is_monotone(&method, 0.0, d * (1.0 + 1e-6), tol),
+                "{name}: not monotone outside δ={d}"
+            );
         }
     }
 }
@@ -217,25 +289,51 @@ fn rho_far_outside_matches_the_stability_polynomials() {
     // Ω = 1e8: explicit methods blow up exactly as their polynomials say.
     let omega = 1e8;
     let z = Complex64::new(0.0, omega);
-    assert!(common::close(rho(&m("rk4"), omega, 0.0), taylor(z, 4).norm(), 1e-9));
-    assert!(common::close(rho(&m("rk3"), omega, 0.0), taylor(z, 3).norm(), 1e-9));
-    assert!(common::close(rho(&m("symplectic-euler"), omega, 0.0), common::symplectic_rho(omega), 1e-9));
-    assert!(common::close(rho(&m("leapfrog"), omega, 0.0), common::symplectic_rho(omega), 1e-9));
+    assert!(common::close(
+        rho(&m("rk4"), omega, 0.0),
+        taylor(z, 4).norm(),
+        1e-9
+    ));
+    assert!(common::close(
+        rho(&m("rk3"), omega, 0.0),
+        taylor(z, 3).norm(),
+        1e-9
+    ));
+    assert!(common::close(
+        rho(&m("symplectic-euler"), omega, 0.0),
+        common::symplectic_rho(omega),
+        1e-9
+    ));
+    assert!(common::close(
+        rho(&m("leapfrog"), omega, 0.0),
+        common::symplectic_rho(omega),
+        1e-9
+    ));
 }
 
 #[test]
 fn tolerance_artefacts_become_zero_and_real_limits_stay() {
     let opts = LimitOptions::default();
     // ρ − 1 = Ω²/2 (forward-Euler-like): unstable for every Ω, looks stable below √tol.
-    assert_eq!(limit_of(|w, tol| w * w / 2.0 <= tol, &opts), Limit::Finite(0.0));
+    assert_eq!(
+        limit_of(|w, tol| w * w / 2.0 <= tol, &opts),
+        Limit::Finite(0.0)
+    );
     // ρ − 1 = Ω⁴: the same, flatter.
-    assert_eq!(limit_of(|w, tol| w.powi(4) <= tol, &opts), Limit::Finite(0.0));
+    assert_eq!(
+        limit_of(|w, tol| w.powi(4) <= tol, &opts),
+        Limit::Finite(0.0)
+    );
     // A real crossing at 1.234 with slope 1.
     let l = limit_of(|w, tol| w - 1.234 <= tol, &opts);
     assert!((value(l) - 1.234).abs() < 1e-11);
     // Nothing fails up to max.
     assert_eq!(limit_of(|_, _| true, &opts), Limit::Unbounded);
-    assert_eq!(limit_of(|w, _| w < 150.0, &opts), Limit::Unbounded, "beyond --max 100");
+    assert_eq!(
+        limit_of(|w, _| w < 150.0, &opts),
+        Limit::Unbounded,
+        "beyond --max 100"
+    );
     // A limit below max is found, above it is unbounded.
     let small = LimitOptions { max: 1.0, ..opts };
     assert_eq!(limits(&m("rk4"), &small).omega_stable, Limit::Unbounded);

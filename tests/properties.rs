@@ -32,11 +32,24 @@ fn constant_acceleration_exact_position_for_second_order_methods() {
     let t = dt * n as f64;
     let x_exact = x0 + v0 * t + 0.5 * a * t * t;
     let v_exact = v0 + a * t;
-    for spec in ["trapezoidal", "rk3", "rk4", "leapfrog", "newmark-average-acceleration", "central-difference"] {
+    for spec in [
+        "trapezoidal",
+        "rk3",
+        "rk4",
+        "leapfrog",
+        "newmark-average-acceleration",
+        "central-difference",
+    ] {
         let (x, v) = fall(&m(spec), a, x0, v0, dt, n);
         // Round-off only: 1000 steps of O(ε) each on values of size ~40.
-        assert!((x - x_exact).abs() < 1e-10, "{spec}: x = {x}, exact {x_exact}");
-        assert!((v - v_exact).abs() < 1e-10, "{spec}: v = {v}, exact {v_exact}");
+        assert!(
+            (x - x_exact).abs() < 1e-10,
+            "{spec}: x = {x}, exact {x_exact}"
+        );
+        assert!(
+            (v - v_exact).abs() < 1e-10,
+            "{spec}: v = {v}, exact {v_exact}"
+        );
     }
 }
 
@@ -49,11 +62,22 @@ fn constant_acceleration_first_order_errors_are_exactly_a_dt_t_over_2() {
     // Symplectic Euler: velocity right, position off by +a·Δt·t/2
     // (x_n = x₀ + Δt·Σ v_k with v_k = v₀ + k·Δt·a). Backward Euler shares it;
     // forward Euler lags by the same amount the other way.
-    for (spec, sign) in [("symplectic-euler", 1.0), ("backward-euler", 1.0), ("forward-euler", -1.0)] {
+    for (spec, sign) in [
+        ("symplectic-euler", 1.0),
+        ("backward-euler", 1.0),
+        ("forward-euler", -1.0),
+    ] {
         let (x, v) = fall(&m(spec), a, x0, v0, dt, n);
-        assert!((v - v_exact).abs() < 1e-10, "{spec}: velocity must be exact");
+        assert!(
+            (v - v_exact).abs() < 1e-10,
+            "{spec}: velocity must be exact"
+        );
         let offset = sign * a * dt * t / 2.0;
-        assert!((x - x_exact - offset).abs() < 1e-10, "{spec}: x − exact = {}, theory {offset}", x - x_exact);
+        assert!(
+            (x - x_exact - offset).abs() < 1e-10,
+            "{spec}: x − exact = {}, theory {offset}",
+            x - x_exact
+        );
     }
     // The error is first order: halving Δt halves it.
     let (x_half, _) = fall(&m("symplectic-euler"), a, x0, v0, dt / 2.0, 2 * n);
@@ -62,20 +86,39 @@ fn constant_acceleration_first_order_errors_are_exactly_a_dt_t_over_2() {
 
 #[test]
 fn newmark_quarter_half_is_the_trapezoidal_rule() {
-    let naa = Method::Newmark(Newmark { beta: 0.25, gamma: 0.5 });
-    let other = Method::Newmark(Newmark { beta: 0.3, gamma: 0.5 });
-    for (omega, delta) in [(0.1, 0.0), (1.0, 0.0), (1.0, 0.5), (3.0, 2.0), (0.0, 1.5), (50.0, 0.1)] {
+    let naa = Method::Newmark(Newmark {
+        beta: 0.25,
+        gamma: 0.5,
+    });
+    let other = Method::Newmark(Newmark {
+        beta: 0.3,
+        gamma: 0.5,
+    });
+    for (omega, delta) in [
+        (0.1, 0.0),
+        (1.0, 0.0),
+        (1.0, 0.5),
+        (3.0, 2.0),
+        (0.0, 1.5),
+        (50.0, 0.1),
+    ] {
         let g = amplification_matrix(&naa, omega, delta).unwrap();
         let t = amplification_matrix(&m("trapezoidal"), omega, delta).unwrap();
         let o = amplification_matrix(&other, omega, delta).unwrap();
         let mut differs = false;
         for i in 0..2 {
             for j in 0..2 {
-                assert!((g[i][j] - t[i][j]).abs() < 1e-14, "Ω={omega} δ={delta}: {g:?} vs {t:?}");
+                assert!(
+                    (g[i][j] - t[i][j]).abs() < 1e-14,
+                    "Ω={omega} δ={delta}: {g:?} vs {t:?}"
+                );
                 differs |= (o[i][j] - t[i][j]).abs() > 1e-6;
             }
         }
-        assert!(differs || omega == 0.0, "β = 0.3 must differ from the trapezoidal rule");
+        assert!(
+            differs || omega == 0.0,
+            "β = 0.3 must differ from the trapezoidal rule"
+        );
     }
 }
 
@@ -86,7 +129,11 @@ fn symplectic_methods_preserve_area() {
             let g = amplification_matrix(&m(spec), omega, 0.0).unwrap();
             // Round-off in det scales with the products formed.
             let scale = (g[0][0] * g[1][1]).abs() + (g[0][1] * g[1][0]).abs();
-            assert!((det2(&g) - 1.0).abs() <= 4.0 * f64::EPSILON * scale.max(1.0), "{spec} Ω={omega}: det {}", det2(&g));
+            assert!(
+                (det2(&g) - 1.0).abs() <= 4.0 * f64::EPSILON * scale.max(1.0),
+                "{spec} Ω={omega}: det {}",
+                det2(&g)
+            );
         }
     }
     // With damping symplectic Euler contracts area by exactly 1 − δ per step.
@@ -103,7 +150,11 @@ fn non_symplectic_area_factors_in_closed_form() {
         let det = |s: &str| det2(&amplification_matrix(&m(s), omega, 0.0).unwrap());
         // FE: det(I + A) = 1 + Ω² (area grows); BE: 1/(1 + Ω²) (shrinks); trapezoidal: 1.
         assert!(common::close(det("forward-euler"), 1.0 + w2, 1e-14));
-        assert!(common::close(det("backward-euler"), 1.0 / (1.0 + w2), 1e-13));
+        assert!(common::close(
+            det("backward-euler"),
+            1.0 / (1.0 + w2),
+            1e-13
+        ));
         assert!((det("trapezoidal") - 1.0).abs() < 1e-14);
         // Liouville: the exact flow contracts by e^{−δ}.
         let e = exact_propagator(omega, 0.3);
@@ -117,35 +168,74 @@ fn period_error_and_damping_ratio_in_closed_form() {
         // Trapezoidal: λ = (1 + iΩ/2)/(1 − iΩ/2), θ = 2·atan(Ω/2), no damping.
         let s = spectrum(&m("trapezoidal"), omega, 0.0).unwrap();
         let theta = 2.0 * (omega / 2.0).atan();
-        assert!(common::close(s.period_error.unwrap(), omega / theta - 1.0, 1e-10));
+        assert!(common::close(
+            s.period_error.unwrap(),
+            omega / theta - 1.0,
+            1e-10
+        ));
         assert!(s.damping_ratio.unwrap().abs() < 1e-14);
         // Backward Euler: λ = 1/(1 ∓ iΩ), θ = atan Ω, ρ = 1/√(1 + Ω²).
         let s = spectrum(&m("backward-euler"), omega, 0.0).unwrap();
         let theta = omega.atan();
-        assert!(common::close(s.period_error.unwrap(), omega / theta - 1.0, 1e-10));
-        assert!(common::close(s.damping_ratio.unwrap(), (1.0 + omega * omega).ln() / 2.0 / theta, 1e-10));
+        assert!(common::close(
+            s.period_error.unwrap(),
+            omega / theta - 1.0,
+            1e-10
+        ));
+        assert!(common::close(
+            s.damping_ratio.unwrap(),
+            (1.0 + omega * omega).ln() / 2.0 / theta,
+            1e-10
+        ));
         // Symplectic Euler: cos θ = 1 − Ω²/2, ρ = 1: the period is too short.
         let s = spectrum(&m("symplectic-euler"), omega, 0.0).unwrap();
         let theta = (1.0 - omega * omega / 2.0).acos();
-        assert!(common::close(s.period_error.unwrap(), omega / theta - 1.0, 1e-10));
+        assert!(common::close(
+            s.period_error.unwrap(),
+            omega / theta - 1.0,
+            1e-10
+        ));
         assert!(s.period_error.unwrap() < 0.0);
         assert!(s.damping_ratio.unwrap().abs() < 1e-14);
         // RK4: λ = R(iΩ).
         let s = spectrum(&m("rk4"), omega, 0.0).unwrap();
         let r = common::taylor(Complex64::new(0.0, omega), 4);
-        assert!(common::close(s.period_error.unwrap(), omega / r.arg() - 1.0, 1e-10));
-        assert!(common::close(s.damping_ratio.unwrap(), -r.norm().ln() / r.arg(), 1e-10));
+        assert!(common::close(
+            s.period_error.unwrap(),
+            omega / r.arg() - 1.0,
+            1e-10
+        ));
+        assert!(common::close(
+            s.damping_ratio.unwrap(),
+            -r.norm().ln() / r.arg(),
+            1e-10
+        ));
     }
 }
 
 #[test]
 fn consistent_methods_converge_to_the_exact_propagator() {
     // One-step error |S⁻¹(G − e^{AΔt})S| = O(Ω^{p+1}): the local order of each method.
-    for (spec, order) in [("forward-euler", 1), ("rk3", 3), ("rk4", 4), ("trapezoidal", 2), ("leapfrog", 1)] {
-        let err = |omega: f64| step_error(&amplification_matrix(&m(spec), omega, 0.0).unwrap(), omega, 0.0);
+    for (spec, order) in [
+        ("forward-euler", 1),
+        ("rk3", 3),
+        ("rk4", 4),
+        ("trapezoidal", 2),
+        ("leapfrog", 1),
+    ] {
+        let err = |omega: f64| {
+            step_error(
+                &amplification_matrix(&m(spec), omega, 0.0).unwrap(),
+                omega,
+                0.0,
+            )
+        };
         let slope = (err(0.02) / err(0.01)).log2();
         // Leapfrog's G acts on the staggered v_{n−1/2}: against e^{AΔt} on (x, v) it is first order.
-        assert!((slope - (order + 1) as f64).abs() < 0.1, "{spec}: slope {slope}");
+        assert!(
+            (slope - (order + 1) as f64).abs() < 0.1,
+            "{spec}: slope {slope}"
+        );
     }
 }
 
@@ -166,7 +256,11 @@ fn costs_are_measured_from_the_step() {
         ("fox-goodwin", 0.0, (2, 1)),
     ];
     for (spec, delta, expected) in cases {
-        assert_eq!(cost_per_step(&m(spec), 0.5, delta), expected, "{spec} at δ = {delta}");
+        assert_eq!(
+            cost_per_step(&m(spec), 0.5, delta),
+            expected,
+            "{spec} at δ = {delta}"
+        );
     }
 }
 
@@ -189,7 +283,12 @@ fn coupled_path_through_faer_agrees_with_the_scalar_closed_form() {
 
 #[test]
 fn closed_form_eigenvalues_match_faer() {
-    let mats = [[[1.0, 2.0], [3.0, 4.0]], [[0.5, -1.0], [1.0, 0.5]], [[1e8, 1.0], [0.0, 1e-8]], [[-1.0, 0.0], [0.0, -1.0]]];
+    let mats = [
+        [[1.0, 2.0], [3.0, 4.0]],
+        [[0.5, -1.0], [1.0, 0.5]],
+        [[1e8, 1.0], [0.0, 1e-8]],
+        [[-1.0, 0.0], [0.0, -1.0]],
+    ];
     for g in mats {
         let fm = faer::Mat::<f64>::from_fn(2, 2, |i, j| g[i][j]);
         let mut f = eigenvalues(&fm).unwrap();
@@ -198,7 +297,35 @@ fn closed_form_eigenvalues_match_faer() {
         f.sort_by(key);
         c.sort_by(key);
         for (a, b) in f.iter().zip(&c) {
-            assert!((a - b).norm() <= 1e-12 * a.norm().max(1.0), "{g:?}: {a} vs {b}");
+            assert!(
+                (a - b).norm() <= 1e-12 * a.norm().max(1.0),
+                "{g:?}: {a} vs {b}"
+            );
+        }
+    }
+}
+
+#[test]
+fn sweeps_in_lanes_equal_point_by_point_analysis() {
+    use steplab::analysis::{BuiltinSweep, Grid, Interval, classify_point, sweep};
+    // 9 points per row: two full lanes of four and a remainder of one.
+    let grid = Grid {
+        omega: Interval { lo: 0.0, hi: 3.5 },
+        delta: Interval { lo: 0.0, hi: 3.0 },
+        resolution: 9,
+    };
+    for method in Method::builtin() {
+        let lanes = BuiltinSweep {
+            grid: &grid,
+            tol: 1e-12,
+        }
+        .points(&method);
+        assert_eq!(lanes, sweep(&method, &grid, 1e-12));
+        for p in &lanes {
+            let q = classify_point(&method, p.omega, p.delta, 1e-12);
+            assert_eq!(p.class, q.class, "{method} at ({}, {})", p.omega, p.delta);
+            assert_eq!(p.spectral_radius.to_bits(), q.spectral_radius.to_bits());
+            assert_eq!(p.det.to_bits(), q.det.to_bits());
         }
     }
 }

@@ -81,7 +81,9 @@ pub fn advise(methods: &[Method], omega: f64, delta: f64, tol: f64) -> Advice {
                 linear_solves,
                 solve: m.info().solve,
             };
-            let Ok(s) = spectrum(m, omega, delta) else { return base };
+            let Ok(s) = spectrum(m, omega, delta) else {
+                return base;
+            };
             let class = s.class(tol);
             Verdict {
                 class,
@@ -100,7 +102,15 @@ pub fn advise(methods: &[Method], omega: f64, delta: f64, tol: f64) -> Advice {
         (!a.stable, !a.qualitatively_right)
             .cmp(&(!b.stable, !b.qualitatively_right))
             .then(a.step_error.total_cmp(&b.step_error))
-            .then((a.force_evaluations + a.linear_solves).cmp(&(b.force_evaluations + b.linear_solves)))
+            .then(
+                (a.force_evaluations + a.linear_solves)
+                    .cmp(&(b.force_evaluations + b.linear_solves)),
+            )
     });
-    Advice { omega, delta, exact_oscillates: oscillates, verdicts }
+    Advice {
+        omega,
+        delta,
+        exact_oscillates: oscillates,
+        verdicts,
+    }
 }

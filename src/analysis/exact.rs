@@ -43,7 +43,11 @@ pub fn exact_oscillates(omega: f64, delta: f64) -> bool {
 /// (1 and Ω²) scale differently, mixing orders.
 pub fn step_error(g: &Mat2, omega: f64, delta: f64) -> f64 {
     let e = exact_propagator(omega, delta);
-    let w = if omega.max(delta) > 0.0 { omega.max(delta) } else { 1.0 };
+    let w = if omega.max(delta) > 0.0 {
+        omega.max(delta)
+    } else {
+        1.0
+    };
     let s = [1.0, w];
     let mut err = 0.0_f64;
     for i in 0..2 {

@@ -19,7 +19,7 @@
 
 use serde::{Serialize, Serializer};
 
-use super::eigen::{eigenvalues_2x2, spectral_radius};
+use super::eigen::Eig2;
 use super::linearise::amplification_matrix;
 use crate::method::Integrator;
 
@@ -80,7 +80,10 @@ pub struct LimitOptions {
 
 impl Default for LimitOptions {
     fn default() -> Self {
-        LimitOptions { max: DEFAULT_MAX, tolerance: DEFAULT_TOLERANCE }
+        LimitOptions {
+            max: DEFAULT_MAX,
+            tolerance: DEFAULT_TOLERANCE,
+        }
     }
 }
 
@@ -126,11 +129,17 @@ fn boundary(holds: &impl Fn(f64, f64) -> bool, tol: f64, max: f64) -> Limit {
 /// The limit of `holds`, with tolerance artefacts reported as 0 (see the module docs).
 pub fn limit_of(holds: impl Fn(f64, f64) -> bool, options: &LimitOptions) -> Limit {
     let strict = boundary(&holds, options.tolerance, options.max);
-    let Limit::Finite(value) = strict else { return strict };
+    let Limit::Finite(value) = strict else {
+        return strict;
+    };
     if value == 0.0 {
         return strict;
     }
-    let loose = boundary(&holds, options.tolerance * ARTEFACT_TOLERANCE_FACTOR, options.max);
+    let loose = boundary(
+        &holds,
+        options.tolerance * ARTEFACT_TOLERANCE_FACTOR,
+        options.max,
+    );
     let moved = match loose {
         Limit::Finite(l) => (l - value).abs() > ARTEFACT_SHIFT * value,
         Limit::Unbounded => true,
@@ -142,16 +151,15 @@ pub fn limit_of(holds: impl Fn(f64, f64) -> bool, options: &LimitOptions) -> Lim
 #[inline]
 pub fn is_stable<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64, tol: f64) -> bool {
     amplification_matrix(method, omega, delta)
-        .is_ok_and(|g| spectral_radius(&eigenvalues_2x2(&g)) <= 1.0 + tol)
+        .is_ok_and(|g| Eig2::new(&g).spectral_radius() <= 1.0 + tol)
 }
 
 /// Every eigenvalue of `G(Ω, δ)` real (`|Im λ| ≤ tol`) and in `[−tol, 1 + tol]`.
 #[inline]
 pub fn is_monotone<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64, tol: f64) -> bool {
     amplification_matrix(method, omega, delta).is_ok_and(|g| {
-        eigenvalues_2x2(&g)
-            .iter()
-            .all(|l| l.im.abs() <= tol && l.re >= -tol && l.re <= 1.0 + tol)
+        let e = Eig2::new(&g);
+        e.real_non_negative(tol) && e.spectral_radius() <= 1.0 + tol
     })
 }
 

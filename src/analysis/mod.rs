@@ -13,15 +13,19 @@ mod spectrum;
 mod sweep;
 
 pub use advise::{Advice, Verdict, advise, cost_per_step};
-pub use eigen::{det2, eigenvalues, eigenvalues_2x2, spectral_radius};
+pub use eigen::{Eig2, det2, eigenvalues, eigenvalues_2x2, spectral_radius};
 pub use exact::{exact_oscillates, exact_propagator, step_error};
 pub use limits::{
     ARTEFACT_SHIFT, ARTEFACT_TOLERANCE_FACTOR, BISECTION_RELATIVE, DEFAULT_MAX, DEFAULT_TOLERANCE,
     LADDER_RATIO, LADDER_START, Limit, LimitOptions, Limits, delta_monotone, delta_stable,
     is_monotone, is_stable, limit_of, limits, omega_stable,
 };
-pub use linearise::{Mat2, amplification_matrix, amplification_matrix_n};
+pub use linearise::{Mat2, amplification_matrices, amplification_matrix, amplification_matrix_n};
 pub use spectrum::{
-    Class, Eigenvalue, Spectrum, classify, complex_pair, period_and_damping, spectrum,
+    Class, Eigenvalue, Spectrum, class_of, classify, classify_2x2, complex_pair,
+    period_and_damping, spectrum,
 };
-pub use sweep::{ClassCounts, Grid, Interval, SweepPoint, classify_point, sweep, sweep_counts};
+pub use sweep::{
+    BuiltinSweep, ClassCounts, Grid, Interval, LANES, SweepPoint, classify_point, sweep,
+    sweep_counts,
+};

@@ -3,7 +3,7 @@
 use num_complex::Complex64;
 use serde::Serialize;
 
-use super::eigen::{det2, eigenvalues_2x2, spectral_radius};
+use super::eigen::{Eig2, det2, spectral_radius};
 use super::linearise::{Mat2, amplification_matrix};
 use crate::method::Integrator;
 use crate::model::StepError;
@@ -40,18 +40,36 @@ impl Class {
     }
 }
 
-/// Classifies eigenvalues: unstable when `ρ > 1 + tol`, monotone when every
-/// eigenvalue is real (`|Im λ| ≤ tol`) and in `[−tol, 1 + tol]`.
+/// The rule: unstable when `ρ > 1 + tol` (or NaN, from a diverged or failed
+/// step), monotone when every eigenvalue is real (`|Im λ| ≤ tol`) and in
+/// `[−tol, 1 + tol]`, oscillating otherwise.
 #[inline]
-pub fn classify(eigenvalues: &[Complex64], tol: f64) -> Class {
-    if !(spectral_radius(eigenvalues) <= 1.0 + tol) {
-        // Also catches NaN from a diverged or failed step.
+pub fn class_of(spectral_radius: f64, real_non_negative: bool, tol: f64) -> Class {
+    // NaN compares false: a NaN radius is unstable.
+    let stable = spectral_radius <= 1.0 + tol;
+    if !stable {
         Class::Unstable
-    } else if eigenvalues.iter().all(|l| l.im.abs() <= tol && l.re >= -tol) {
+    } else if real_non_negative {
         Class::StableMonotone
     } else {
         Class::StableOscillating
     }
+}
+
+/// Classifies a list of eigenvalues by [`class_of`].
+pub fn classify(eigenvalues: &[Complex64], tol: f64) -> Class {
+    let real_non_negative = eigenvalues
+        .iter()
+        .all(|l| l.im.abs() <= tol && l.re >= -tol);
+    class_of(spectral_radius(eigenvalues), real_non_negative, tol)
+}
+
+/// Classifies a 2×2 amplification matrix by [`class_of`]: returns the class and ρ.
+#[inline]
+pub fn classify_2x2(g: &Mat2, tol: f64) -> (Class, f64) {
+    let e = Eig2::new(g);
+    let rho = e.spectral_radius();
+    (class_of(rho, e.real_non_negative(tol), tol), rho)
 }
 
 /// The spectral analysis of one method at one point `(Ω, δ)`.
@@ -82,9 +100,7 @@ pub struct Spectrum {
 impl Spectrum {
     /// The class of this point (see [`classify`]).
     pub fn class(&self, tol: f64) -> Class {
-        let eig: Vec<Complex64> =
-            self.eigenvalues.iter().map(|l| Complex64::new(l.re, l.im)).collect();
-        classify(&eig, tol)
+        classify_2x2(&self.matrix, tol).0
     }
 }
 
@@ -119,15 +135,19 @@ pub fn spectrum<M: Integrator + ?Sized>(
     delta: f64,
 ) -> Result<Spectrum, StepError> {
     let g = amplification_matrix(method, omega, delta)?;
-    let eig = eigenvalues_2x2(&g);
+    let e = Eig2::new(&g);
+    let eig = e.eigenvalues();
     let (period_error, damping_ratio) = period_and_damping(complex_pair(&eig), omega, delta);
     Ok(Spectrum {
         method: method.info().name,
         omega,
         delta,
         matrix: g,
-        eigenvalues: eig.iter().map(|l| Eigenvalue { re: l.re, im: l.im }).collect(),
-        spectral_radius: spectral_radius(&eig),
+        eigenvalues: eig
+            .iter()
+            .map(|l| Eigenvalue { re: l.re, im: l.im })
+            .collect(),
+        spectral_radius: e.spectral_radius(),
         det: det2(&g),
         period_error,
         damping_ratio,

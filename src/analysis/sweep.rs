@@ -7,10 +7,10 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::eigen::{det2, eigenvalues_2x2, spectral_radius};
-use super::linearise::amplification_matrix;
-use super::spectrum::{Class, classify};
-use crate::method::Integrator;
+use super::eigen::det2;
+use super::linearise::{Mat2, amplification_matrices, amplification_matrix};
+use super::spectrum::{Class, classify_2x2};
+use crate::method::{Integrator, Method, MethodVisitor};
 
 /// A closed interval `[lo, hi]` of Ω or δ.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -25,7 +25,11 @@ impl Interval {
     /// Point `i` of `n` evenly spaced points from `lo` to `hi` (`lo` when `n = 1`).
     #[inline]
     pub fn point(&self, i: usize, n: usize) -> f64 {
-        if n <= 1 { self.lo } else { self.lo + (self.hi - self.lo) * (i as f64 / (n - 1) as f64) }
+        if n <= 1 {
+            self.lo
+        } else {
+            self.lo + (self.hi - self.lo) * (i as f64 / (n - 1) as f64)
+        }
     }
 }
 
@@ -94,16 +98,7 @@ pub fn classify_point<M: Integrator + ?Sized>(
     tol: f64,
 ) -> SweepPoint {
     match amplification_matrix(method, omega, delta) {
-        Ok(g) => {
-            let eig = eigenvalues_2x2(&g);
-            SweepPoint {
-                omega,
-                delta,
-                class: classify(&eig, tol),
-                spectral_radius: spectral_radius(&eig),
-                det: det2(&g),
-            }
-        }
+        Ok(g) => point_of(&g, omega, delta, tol),
         Err(_) => SweepPoint {
             omega,
             delta,
@@ -114,36 +109,137 @@ pub fn classify_point<M: Integrator + ?Sized>(
     }
 }
 
+/// Points classified together: one pass of the step code on [`crate::model::Lanes`].
+pub const LANES: usize = 4;
+
+/// [`classify_point`] for [`LANES`] points at once: the same arithmetic, so the
+/// same results bit for bit.
+#[inline]
+fn classify_lanes<M: Integrator + ?Sized>(
+    method: &M,
+    omega: &[f64; LANES],
+    delta: &[f64; LANES],
+    tol: f64,
+    out: &mut [SweepPoint],
+) {
+    let Ok(g) = amplification_matrices(method, omega, delta) else {
+        // Some lane failed to step: fall back to one point at a time.
+        for (l, p) in out.iter_mut().enumerate() {
+            *p = classify_point(method, omega[l], delta[l], tol);
+        }
+        return;
+    };
+    for (l, p) in out.iter_mut().enumerate() {
+        let m: Mat2 = [[g[0][0].0[l], g[0][1].0[l]], [g[1][0].0[l], g[1][1].0[l]]];
+        *p = point_of(&m, omega[l], delta[l], tol);
+    }
+}
+
+/// Classifies one amplification matrix ([`classify_2x2`]).
+#[inline]
+fn point_of(g: &Mat2, omega: f64, delta: f64, tol: f64) -> SweepPoint {
+    let (class, spectral_radius) = classify_2x2(g, tol);
+    SweepPoint {
+        omega,
+        delta,
+        class,
+        spectral_radius,
+        det: det2(g),
+    }
+}
+
+/// Fills one row (fixed δ, all Ω) of the grid.
+#[inline]
+fn sweep_row<M: Integrator + ?Sized>(
+    method: &M,
+    grid: &Grid,
+    j: usize,
+    tol: f64,
+    row: &mut [SweepPoint],
+) {
+    let n = grid.resolution;
+    let delta = grid.delta.point(j, n);
+    for (c, chunk) in row.chunks_mut(LANES).enumerate() {
+        let omega: [f64; LANES] =
+            std::array::from_fn(|l| grid.omega.point((c * LANES + l).min(n - 1), n));
+        if chunk.len() == LANES {
+            classify_lanes(method, &omega, &[delta; LANES], tol, chunk);
+        } else {
+            for (l, p) in chunk.iter_mut().enumerate() {
+                *p = classify_point(method, omega[l], delta, tol);
+            }
+        }
+    }
+}
+
+const BLANK: SweepPoint = SweepPoint {
+    omega: 0.0,
+    delta: 0.0,
+    class: Class::Unstable,
+    spectral_radius: 0.0,
+    det: 0.0,
+};
+
 /// Every point of the grid, δ-major (row `j` holds δ_j and all Ω_i).
 pub fn sweep<M: Integrator + ?Sized>(method: &M, grid: &Grid, tol: f64) -> Vec<SweepPoint> {
     let n = grid.resolution;
-    let blank = SweepPoint {
-        omega: 0.0,
-        delta: 0.0,
-        class: Class::Unstable,
-        spectral_radius: 0.0,
-        det: 0.0,
-    };
-    let mut points = vec![blank; n * n];
-    points.par_chunks_mut(n.max(1)).enumerate().for_each(|(j, row)| {
-        let delta = grid.delta.point(j, n);
-        for (i, p) in row.iter_mut().enumerate() {
-            *p = classify_point(method, grid.omega.point(i, n), delta, tol);
-        }
-    });
+    let mut points = vec![BLANK; n * n];
+    points
+        .par_chunks_mut(n.max(1))
+        .enumerate()
+        .for_each(|(j, row)| sweep_row(method, grid, j, tol, row));
     points
 }
 
-/// How many points of the grid fall in each class (nothing stored per point).
+/// How many points of the grid fall in each class; memory per thread is one
+/// row, allocated once per task, not per point.
 pub fn sweep_counts<M: Integrator + ?Sized>(method: &M, grid: &Grid, tol: f64) -> ClassCounts {
     let n = grid.resolution;
     (0..n)
         .into_par_iter()
-        .map(|j| {
-            let delta = grid.delta.point(j, n);
-            (0..n).fold(ClassCounts::default(), |c, i| {
-                c.add(classify_point(method, grid.omega.point(i, n), delta, tol).class)
-            })
-        })
+        .fold(
+            || (ClassCounts::default(), vec![BLANK; n]),
+            |(counts, mut row), j| {
+                sweep_row(method, grid, j, tol, &mut row);
+                (row.iter().fold(counts, |c, p| c.add(p.class)), row)
+            },
+        )
+        .map(|(counts, _)| counts)
         .reduce(ClassCounts::default, ClassCounts::merge)
+}
+
+/// [`sweep`] and [`sweep_counts`] for a built-in method, dispatched once so the
+/// inner loop runs the family's step inlined (about 1.6× faster than through
+/// the enum).
+pub struct BuiltinSweep<'a> {
+    /// The grid.
+    pub grid: &'a Grid,
+    /// Round-off tolerance.
+    pub tol: f64,
+}
+
+impl BuiltinSweep<'_> {
+    /// Every point, as [`sweep`].
+    pub fn points(&self, method: &Method) -> Vec<SweepPoint> {
+        struct Points<'a>(&'a BuiltinSweep<'a>);
+        impl MethodVisitor for Points<'_> {
+            type Output = Vec<SweepPoint>;
+            fn visit<M: Integrator>(self, m: &M) -> Vec<SweepPoint> {
+                sweep(m, self.0.grid, self.0.tol)
+            }
+        }
+        method.visit(Points(self))
+    }
+
+    /// Points per class, as [`sweep_counts`].
+    pub fn counts(&self, method: &Method) -> ClassCounts {
+        struct Counts<'a>(&'a BuiltinSweep<'a>);
+        impl MethodVisitor for Counts<'_> {
+            type Output = ClassCounts;
+            fn visit<M: Integrator>(self, m: &M) -> ClassCounts {
+                sweep_counts(m, self.0.grid, self.0.tol)
+            }
+        }
+        method.visit(Counts(self))
+    }
 }

@@ -48,7 +48,12 @@ pub struct State<V> {
 impl<V: Vector> State<V> {
     /// A state with no cached acceleration.
     pub fn new(x: V, v: V, t: f64) -> Self {
-        State { x, v, t, accel: None }
+        State {
+            x,
+            v,
+            t,
+            accel: None,
+        }
     }
 
     /// `a(x_n, v_n, t_n)`, from the cache when there is one; empties the cache.
@@ -163,14 +168,38 @@ pub enum Method {
 macro_rules! with_method {
     ($method:expr, $m:ident => $body:expr) => {
         match $method {
-            Method::ForwardEuler => { let $m = &FORWARD_EULER; $body }
-            Method::BackwardEuler => { let $m = &BackwardEuler; $body }
-            Method::Trapezoidal => { let $m = &Trapezoidal; $body }
-            Method::Rk3 => { let $m = &RK3; $body }
-            Method::Rk4 => { let $m = &RK4; $body }
-            Method::SymplecticEuler => { let $m = &SymplecticEuler; $body }
-            Method::Leapfrog => { let $m = &Leapfrog; $body }
-            Method::Newmark(n) => { let $m = n; $body }
+            Method::ForwardEuler => {
+                let $m = &FORWARD_EULER;
+                $body
+            }
+            Method::BackwardEuler => {
+                let $m = &BackwardEuler;
+                $body
+            }
+            Method::Trapezoidal => {
+                let $m = &Trapezoidal;
+                $body
+            }
+            Method::Rk3 => {
+                let $m = &RK3;
+                $body
+            }
+            Method::Rk4 => {
+                let $m = &RK4;
+                $body
+            }
+            Method::SymplecticEuler => {
+                let $m = &SymplecticEuler;
+                $body
+            }
+            Method::Leapfrog => {
+                let $m = &Leapfrog;
+                $body
+            }
+            Method::Newmark(n) => {
+                let $m = n;
+                $body
+            }
         }
     };
 }
@@ -198,7 +227,23 @@ impl Integrator for Method {
     }
 }
 
+/// Work to do with a method's family type rather than the [`Method`] enum,
+/// so that hot loops are compiled once per family with the step inlined and
+/// no dispatch per call (see [`Method::visit`]).
+pub trait MethodVisitor {
+    /// What the work returns.
+    type Output;
+    /// Does the work with the concrete family value.
+    fn visit<M: Integrator>(self, method: &M) -> Self::Output;
+}
+
 impl Method {
+    /// Runs `visitor` with the family value behind this method: one dispatch
+    /// for a whole sweep instead of one per step.
+    pub fn visit<W: MethodVisitor>(&self, visitor: W) -> W::Output {
+        with_method!(self, m => visitor.visit(m))
+    }
+
     /// Every built-in method, in the order `steplab methods` lists them.
     pub fn builtin() -> Vec<Method> {
         let mut all = vec![
@@ -210,11 +255,12 @@ impl Method {
             Method::SymplecticEuler,
             Method::Leapfrog,
         ];
-        all.extend(
-            NEWMARK_MEMBERS.iter().map(|(_, beta, gamma, _)| {
-                Method::Newmark(Newmark { beta: *beta, gamma: *gamma })
-            }),
-        );
+        all.extend(NEWMARK_MEMBERS.iter().map(|(_, beta, gamma, _)| {
+            Method::Newmark(Newmark {
+                beta: *beta,
+                gamma: *gamma,
+            })
+        }));
         all
     }
 
@@ -304,12 +350,14 @@ impl FromStr for Method {
                     }
                 };
                 if slot.is_some() {
-                    return Err(SpecError(format!("parameter '{key}' given twice in '{spec}'")));
+                    return Err(SpecError(format!(
+                        "parameter '{key}' given twice in '{spec}'"
+                    )));
                 }
                 *slot = Some(parse_value(key, value)?);
             }
             return match (beta, gamma) {
-                (Some(_), Some(gamma)) if gamma == 0.0 => Err(SpecError(format!(
+                (Some(_), Some(0.0)) => Err(SpecError(format!(
                     "parameter 'gamma' must be > 0 in '{spec}' (γ = 0 has no velocity coupling; every γ < 1/2 is unstable anyway)"
                 ))),
                 (Some(beta), Some(gamma)) => Ok(Method::Newmark(Newmark { beta, gamma })),
@@ -321,7 +369,10 @@ impl FromStr for Method {
             .into_iter()
             .find(|m| m.name() == name)
             .ok_or_else(|| {
-                SpecError(format!("unknown method '{name}': known methods are {}", known_names()))
+                SpecError(format!(
+                    "unknown method '{name}': known methods are {}",
+                    known_names()
+                ))
             })?;
         if params.is_some() {
             return Err(SpecError(format!(

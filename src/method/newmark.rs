@@ -95,7 +95,11 @@ impl Integrator for Newmark {
         MethodInfo {
             name,
             family: "newmark",
-            solve: if self.beta == 0.0 { Solve::ExplicitIfVelocityFree } else { Solve::Implicit },
+            solve: if self.beta == 0.0 {
+                Solve::ExplicitIfVelocityFree
+            } else {
+                Solve::Implicit
+            },
             // β = 0, γ = 1/2 is velocity Verlet, symplectic in the canonical sense;
             // other γ = 1/2 members preserve area on linear problems only.
             symplectic: self.beta == 0.0 && self.gamma == 0.5,

@@ -38,7 +38,10 @@ pub(crate) struct StageSolution<V> {
 
 impl<V: Vector> ImplicitStage<'_, V> {
     fn end_state(&self, u: &V) -> (V, V) {
-        (self.x_hat.plus(&[(self.cx, u)]), self.v_hat.plus(&[(self.cv, u)]))
+        (
+            self.x_hat.plus(&[(self.cx, u)]),
+            self.v_hat.plus(&[(self.cv, u)]),
+        )
     }
 
     /// Solves the stage by Newton's method from `guess` (ignored for a linear force).
@@ -86,6 +89,8 @@ impl<V: Vector> ImplicitStage<'_, V> {
                 break;
             }
         }
-        Err(StepError::NoConvergence { iterations: MAX_NEWTON_ITERATIONS })
+        Err(StepError::NoConvergence {
+            iterations: MAX_NEWTON_ITERATIONS,
+        })
     }
 }

@@ -8,7 +8,11 @@ pub fn root(p: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
     assert!(p(lo) * p(hi) < 0.0, "no sign change in [{lo}, {hi}]");
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
-        if p(lo) * p(mid) <= 0.0 { hi = mid } else { lo = mid }
+        if p(lo) * p(mid) <= 0.0 {
+            hi = mid
+        } else {
+            lo = mid
+        }
     }
     0.5 * (lo + hi)
 }

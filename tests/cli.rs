@@ -1,0 +1,459 @@
+//! The command line: limits as the theory gives them, `check` exit codes, bad
+//! input (one line on stderr, exit 2, no panic), deterministic output.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn steplab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_steplab"))
+        .args(args)
+        .output()
+        .expect("run steplab")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).unwrap()
+}
+
+fn temp_file(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("steplab-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// Bad input: exit 2, exactly one line on stderr that says `error`, nothing on stdout.
+fn assert_bad_input(args: &[&str], mentions: &str) {
+    let o = steplab(args);
+    let err = stderr(&o);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "{args:?}: exit code; stderr: {err}"
+    );
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "{args:?}: one line, got {err:?}"
+    );
+    assert!(err.contains("error"), "{args:?}: {err}");
+    assert!(
+        err.contains(mentions),
+        "{args:?}: should mention {mentions:?}: {err}"
+    );
+    assert!(
+        !err.contains("panicked") && !err.contains("RUST_BACKTRACE"),
+        "{args:?}: {err}"
+    );
+    assert!(o.stdout.is_empty(), "{args:?}: nothing on stdout");
+}
+
+#[test]
+fn limits_json_gives_every_method_as_the_theory_does() {
+    let o = steplab(&["limits", "--format", "json"]);
+    assert!(o.status.success());
+    let rows: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let inf = f64::INFINITY;
+    let r3 = 2.512745326618329; // 2 + z + z²/2 + z³/6 = 0
+    let r3m = 1.5960716379833215; // 1 + z + z²/2 + z³/6 = 0
+    let r4 = 2.785293563405282; // 24 + 12z + 4z² + z³ = 0
+    let theory: [(&str, f64, f64, f64); 11] = [
+        ("forward-euler", 0.0, 2.0, 1.0),
+        ("backward-euler", inf, inf, inf),
+        ("trapezoidal", inf, inf, 2.0),
+        ("rk3", 3f64.sqrt(), r3, r3m),
+        ("rk4", 2.0 * 2f64.sqrt(), r4, r4),
+        ("symplectic-euler", 2.0, 2.0, 1.0),
+        ("leapfrog", 2.0, 2.0, 1.0),
+        ("newmark-average-acceleration", inf, inf, 2.0),
+        ("central-difference", 2.0, inf, 2.0),
+        ("linear-acceleration", 2.0 * 3f64.sqrt(), inf, 2.0),
+        ("fox-goodwin", 6f64.sqrt(), inf, 2.0),
+    ];
+    let rows = rows.as_array().unwrap();
+    assert_eq!(rows.len(), theory.len());
+    for (row, (name, w, ds, dm)) in rows.iter().zip(theory) {
+        assert_eq!(row["method"], name);
+        for (key, t) in [
+            ("omega_stable", w),
+            ("delta_stable", ds),
+            ("delta_monotone", dm),
+        ] {
+            let v = &row[key];
+            if t.is_infinite() {
+                assert!(
+                    v.is_null(),
+                    "{name} {key}: expected null (unbounded), got {v}"
+                );
+            } else {
+                let v = v.as_f64().unwrap_or_else(|| panic!("{name} {key}: {v}"));
+                assert!(
+                    (v - t).abs() <= 1e-9 * t.max(1.0),
+                    "{name} {key}: {v} vs theory {t}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn check_passes_on_the_seed_and_fails_naming_a_wrong_value() {
+    let seed = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/seed-limits.toml");
+    let o = steplab(&["check", seed]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    let wrong = temp_file(
+        "wrong.toml",
+        "[[expect]]\nmethod = \"rk4\"\nomega_stable = 2.9\n[[expect]]\nmethod = \"symplectic-euler\"\nomega_stable = 2.0\n",
+    );
+    let o = steplab(&["check", wrong.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    let out = stdout(&o);
+    let fail = out
+        .lines()
+        .find(|l| l.contains("FAIL") && l.starts_with("rk4"))
+        .expect("a FAIL row for rk4");
+    assert!(
+        fail.contains("omega_stable") && fail.contains("2.9") && fail.contains("2.8284271247"),
+        "{fail}"
+    );
+    assert!(
+        out.lines()
+            .any(|l| l.starts_with("symplectic-euler") && l.trim_end().ends_with("ok"))
+    );
+    // Unbounded expected but finite measured, and a wrong property, fail too.
+    let wrong = temp_file(
+        "wrong2.toml",
+        "[[expect]]\nmethod = \"rk3\"\nomega_stable = \"unbounded\"\n[[expect]]\nmethod = \"rk4\"\narea_preserving = true\n",
+    );
+    let o = steplab(&["check", wrong.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["failed"], 2);
+}
+
+#[test]
+fn spec_file_errors_name_file_line_and_key() {
+    let cases = [
+        (
+            "syntax.toml",
+            "[[expect]]\nmethod = \"rk4\nomega_stable = 2\n",
+            "syntax.toml:2",
+        ),
+        (
+            "key.toml",
+            "[[expect]]\nmethod = \"rk4\"\nomega_stabel = 2\n",
+            "omega_stabel",
+        ),
+        (
+            "method.toml",
+            "tolerance = 1e-9\n[[expect]]\nmethod = \"rk5\"\nomega_stable = 2\n",
+            "method.toml:3",
+        ),
+        (
+            "value.toml",
+            "[[expect]]\nmethod = \"rk4\"\nomega_stable = \"infinite\"\n",
+            "value.toml:3",
+        ),
+        (
+            "negative.toml",
+            "[[expect]]\nmethod = \"rk4\"\nomega_stable = -1\n",
+            "omega_stable",
+        ),
+        (
+            "tol.toml",
+            "tolerance = 0\n[[expect]]\nmethod = \"rk4\"\nomega_stable = 2\n",
+            "tolerance",
+        ),
+        ("empty.toml", "tolerance = 1e-9\n", "no expectations"),
+        (
+            "nothing.toml",
+            "[[expect]]\nmethod = \"rk4\"\n",
+            "checks nothing",
+        ),
+    ];
+    for (name, text, mentions) in cases {
+        let p = temp_file(name, text);
+        assert_bad_input(&["check", p.to_str().unwrap()], mentions);
+    }
+    assert_bad_input(
+        &["check", "/nonexistent/spec.toml"],
+        "/nonexistent/spec.toml",
+    );
+}
+
+#[test]
+fn bad_input_is_one_line_and_exit_2() {
+    let cases: &[(&[&str], &str)] = &[
+        (
+            &["eig", "--method", "rk5", "--omega", "1"],
+            "unknown method 'rk5'",
+        ),
+        (
+            &["eig", "--method", "newmark:beta=0.25", "--omega", "1"],
+            "gamma",
+        ),
+        (
+            &[
+                "eig",
+                "--method",
+                "newmark:beta=0.25,gamma=0.5,alpha=1",
+                "--omega",
+                "1",
+            ],
+            "alpha",
+        ),
+        (
+            &[
+                "eig",
+                "--method",
+                "newmark:beta=x,gamma=0.5",
+                "--omega",
+                "1",
+            ],
+            "beta",
+        ),
+        (
+            &["eig", "--method", "newmark:beta0.25", "--omega", "1"],
+            "key=value",
+        ),
+        (
+            &["eig", "--method", "rk4:beta=1", "--omega", "1"],
+            "takes no parameters",
+        ),
+        (&["eig", "--method", "rk4", "--omega", "-1"], "negative"),
+        (&["eig", "--method", "rk4", "--omega", "nan"], "finite"),
+        (&["eig", "--method", "rk4", "--omega", "inf"], "finite"),
+        (
+            &["eig", "--method", "rk4", "--omega", "1", "--delta", "-0.1"],
+            "negative",
+        ),
+        (&["eig", "--method", "rk4"], "--omega"),
+        (&["advise", "--k", "-1", "--dt", "0.1"], "negative"),
+        (
+            &["advise", "--k", "1", "--d", "NaN", "--dt", "0.1"],
+            "finite",
+        ),
+        (&["advise", "--k", "1", "--dt", "0"], "> 0"),
+        (&["advise", "--k", "1", "--dt", "-0.1"], "> 0"),
+        (&["advise", "--k", "1", "--dt", "inf"], "finite"),
+        (&["sweep", "-m", "rk4", "--resolution", "0"], "at least 1"),
+        (
+            &[
+                "sweep",
+                "-m",
+                "rk4",
+                "--resolution",
+                "1000000",
+                "--format",
+                "csv",
+            ],
+            "memory",
+        ),
+        (
+            &[
+                "sweep",
+                "-m",
+                "rk4",
+                "--resolution",
+                "99999999999999999999999",
+            ],
+            "resolution",
+        ),
+        (&["sweep", "-m", "rk4", "--omega", "3:1"], "reversed"),
+        (&["sweep", "-m", "rk4", "--omega", "3"], "A:B"),
+        (&["limits", "--max", "0"], "> 0"),
+        (&["limits", "--tolerance", "-1"], "> 0"),
+        (&["nosuchcommand"], "nosuchcommand"),
+    ];
+    for (args, mentions) in cases {
+        assert_bad_input(args, mentions);
+    }
+}
+
+#[test]
+fn eig_json_has_the_documented_keys() {
+    let o = steplab(&[
+        "eig",
+        "--method",
+        "symplectic-euler",
+        "--omega",
+        "1",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    for key in [
+        "method",
+        "omega",
+        "delta",
+        "matrix",
+        "eigenvalues",
+        "spectral_radius",
+        "det",
+        "period_error",
+        "damping_ratio",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    // Symplectic Euler at Ω = 1: G = [[0, 1], [−1, 1]], λ = e^{±iπ/3}.
+    assert_eq!(v["matrix"], serde_json::json!([[0.0, 1.0], [-1.0, 1.0]]));
+    let theta = std::f64::consts::PI / 3.0;
+    assert!((v["period_error"].as_f64().unwrap() - (1.0 / theta - 1.0)).abs() < 1e-12);
+    assert!((v["det"].as_f64().unwrap() - 1.0).abs() < 1e-15);
+}
+
+#[test]
+fn sweep_classifies_the_plane() {
+    let o = steplab(&[
+        "sweep",
+        "-m",
+        "forward-euler",
+        "-m",
+        "backward-euler",
+        "--omega",
+        "0:4",
+        "--delta",
+        "0:4",
+        "-r",
+        "41",
+    ]);
+    assert!(o.status.success());
+    let out = stdout(&o);
+    let be = out
+        .lines()
+        .find(|l| l.starts_with("backward-euler"))
+        .unwrap();
+    let cells: Vec<u64> = be
+        .split_whitespace()
+        .skip(1)
+        .map(|c| c.parse().unwrap())
+        .collect();
+    assert_eq!(cells[0], 41 * 41);
+    assert_eq!(
+        cells[1], 0,
+        "backward Euler is stable on the whole quadrant"
+    );
+    assert_eq!(cells[1] + cells[2] + cells[3], cells[0]);
+    // CSV: forward Euler on a = −Dv (Ω = 0) at δ = 0.5 decays monotonically (r = 0.5),
+    // at δ = 1.5 it oscillates (r = −0.5), at δ = 3 it is unstable (r = −2).
+    let o = steplab(&[
+        "sweep",
+        "-m",
+        "forward-euler",
+        "--omega",
+        "0:0",
+        "--delta",
+        "0:3",
+        "-r",
+        "7",
+        "--format",
+        "csv",
+    ]);
+    let csv = stdout(&o);
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines[0], "method,omega,delta,class,spectral_radius,det");
+    assert_eq!(lines.len(), 1 + 49);
+    let class_at = |delta: &str| {
+        lines
+            .iter()
+            .find(|l| l.split(',').nth(2) == Some(delta))
+            .unwrap()
+            .split(',')
+            .nth(3)
+            .unwrap()
+            .to_string()
+    };
+    assert_eq!(class_at("0.5"), "stable-monotone");
+    assert_eq!(class_at("1.5"), "stable-oscillating");
+    assert_eq!(class_at("3"), "unstable");
+}
+
+#[test]
+fn advise_recommends_a_stable_method_that_behaves_like_the_exact_motion() {
+    // Stiff spring at a 60 Hz frame: Ω = 0.0167·√(1e6) ≈ 16.7, beyond every explicit limit.
+    let o = steplab(&[
+        "advise",
+        "--k",
+        "1e6",
+        "--dt",
+        "0.0166666",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let first = &v["verdicts"][0];
+    assert_eq!(first["stable"], true);
+    assert_eq!(first["solve"], "implicit");
+    let names: Vec<&str> = v["verdicts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x["method"].as_str().unwrap())
+        .collect();
+    let rk4 = names.iter().position(|n| *n == "rk4").unwrap();
+    assert!(v["verdicts"][rk4]["stable"] == false);
+    // Heavy damping (δ = 3 ≥ 2Ω): the exact motion does not oscillate; the first
+    // recommendation must not either.
+    let o = steplab(&[
+        "advise", "--k", "1", "--d", "30", "--dt", "0.1", "--format", "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["exact_oscillates"], false);
+    assert_eq!(v["verdicts"][0]["class"], "stable-monotone");
+}
+
+#[test]
+fn output_is_deterministic() {
+    for args in [
+        &["limits", "--format", "json"][..],
+        &["methods", "--format", "csv"][..],
+        &["sweep", "-m", "rk4", "-r", "30", "--format", "csv"][..],
+        &["advise", "--k", "10", "--d", "0.1", "--dt", "0.05"][..],
+    ] {
+        assert_eq!(steplab(args).stdout, steplab(args).stdout, "{args:?}");
+    }
+}
+
+#[test]
+fn methods_lists_every_builtin_name() {
+    let out = stdout(&steplab(&["methods", "--format", "json"]));
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let names: Vec<&str> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "forward-euler",
+            "backward-euler",
+            "trapezoidal",
+            "rk3",
+            "rk4",
+            "symplectic-euler",
+            "leapfrog",
+            "newmark-average-acceleration",
+            "central-difference",
+            "linear-acceleration",
+            "fox-goodwin",
+        ]
+    );
+    for sub in [
+        "methods", "eig", "limits", "sweep", "check", "advise", "report",
+    ] {
+        let o = steplab(&[sub, "--help"]);
+        assert!(
+            o.status.success() && stdout(&o).contains("Usage"),
+            "{sub} --help"
+        );
+    }
+}
