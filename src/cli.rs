@@ -35,7 +35,8 @@ pub enum Command {
     /// Which method for a scene with stiffness K, damping D and step Δt? Every
     /// method judged there, recommended first.
     Advise(AdviseArgs),
-    /// The main job: the full report (for now, the limits table of every method).
+    /// The main job: every figure as SVG and an index README.md with captions and
+    /// the limits tables, written atomically into --out (default reports/).
     Report(ReportArgs),
 }
 
@@ -159,9 +160,23 @@ pub struct AdviseArgs {
 
 #[derive(Debug, Args)]
 pub struct ReportArgs {
-    /// Output folder (the figures come with the report issue).
+    /// Output folder; files steplab did not write there are left alone.
     #[arg(long, value_name = "DIR", default_value = "reports")]
     pub out: PathBuf,
+    /// Method spec (repeatable); all built-in methods when omitted.
+    #[arg(long, short, value_name = "M", value_parser = parse_method)]
+    pub method: Vec<Method>,
+    /// Upper end of Ω = Δt·√K on the plots.
+    #[arg(long, value_name = "W", default_value_t = 4.0, value_parser = positive_finite, allow_negative_numbers = true)]
+    pub omega_max: f64,
+    /// Upper end of δ = Δt·D on the plots.
+    #[arg(long, value_name = "D", default_value_t = 4.0, value_parser = positive_finite, allow_negative_numbers = true)]
+    pub delta_max: f64,
+    /// Samples per axis of the stability maps (2 to 2000).
+    #[arg(long, short, value_name = "N", default_value_t = 400, value_parser = clap::value_parser!(u32).range(2..=2000))]
+    pub resolution: u32,
+    #[command(flatten)]
+    pub tolerance: ToleranceArg,
 }
 
 fn parse_method(text: &str) -> Result<Method, String> {

@@ -28,6 +28,7 @@ pub mod analysis;
 pub mod check;
 pub mod method;
 pub mod model;
+pub mod report;
 
 pub use analysis::{Limit, LimitOptions, Limits, limits, spectrum};
 pub use method::{Integrator, Method};

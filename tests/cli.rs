@@ -457,3 +457,50 @@ fn methods_lists_every_builtin_name() {
         );
     }
 }
+
+#[test]
+fn report_writes_into_out_and_refuses_unwritable_folders() {
+    let dir = std::env::temp_dir().join(format!("steplab-cli-report-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = dir.join("r");
+    let o = steplab(&[
+        "report",
+        "--out",
+        out.to_str().unwrap(),
+        "--resolution",
+        "20",
+        "-m",
+        "rk4",
+        "-m",
+        "symplectic-euler",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        o.stderr.is_empty(),
+        "no progress bar when stderr is not a terminal: {}",
+        stderr(&o)
+    );
+    assert!(stdout(&o).starts_with("wrote "));
+    assert!(out.join("README.md").exists() && out.join("stability-rk4.svg").exists());
+    assert!(
+        !out.join("stability-forward-euler.svg").exists(),
+        "only the chosen methods"
+    );
+    // A folder that cannot be created: its parent is a regular file.
+    let blocker = temp_file("blocker", "not a folder");
+    let bad = blocker.join("reports");
+    assert_bad_input(
+        &[
+            "report",
+            "--out",
+            bad.to_str().unwrap(),
+            "--resolution",
+            "20",
+            "-m",
+            "rk4",
+        ],
+        "--out",
+    );
+    assert_bad_input(&["report", "--resolution", "1"], "resolution");
+    assert_bad_input(&["report", "--omega-max", "0"], "> 0");
+}

@@ -3,6 +3,8 @@
 
 mod common;
 
+use approx::relative_eq;
+
 use common::{root, taylor};
 use num_complex::Complex64;
 use steplab::analysis::{
@@ -54,7 +56,7 @@ fn forward_euler_is_unconditionally_unstable_on_oscillation() {
     for omega in [1e-4, 0.1, 1.0, 10.0, 1e8] {
         let r = rho(&m("forward-euler"), omega, 0.0);
         assert!(
-            common::close(r, (1.0 + omega * omega).sqrt(), 1e-12),
+            relative_eq!(r, (1.0 + omega * omega).sqrt(), max_relative = 1e-12),
             "Ω={omega}: ρ={r}"
         );
         assert!(r > 1.0);
@@ -72,7 +74,7 @@ fn backward_euler_is_stable_and_damps() {
     for omega in [1e-3, 0.5, 2.0, 100.0, 1e8] {
         let r = rho(&be, omega, 0.0);
         assert!(
-            common::close(r, 1.0 / (1.0 + omega * omega).sqrt(), 1e-10),
+            relative_eq!(r, 1.0 / (1.0 + omega * omega).sqrt(), max_relative = 1e-10),
             "Ω={omega}: ρ={r}"
         );
         assert!(r < 1.0);
@@ -289,25 +291,25 @@ fn rho_far_outside_matches_the_stability_polynomials() {
     // Ω = 1e8: explicit methods blow up exactly as their polynomials say.
     let omega = 1e8;
     let z = Complex64::new(0.0, omega);
-    assert!(common::close(
+    assert!(relative_eq!(
         rho(&m("rk4"), omega, 0.0),
         taylor(z, 4).norm(),
-        1e-9
+        max_relative = 1e-9
     ));
-    assert!(common::close(
+    assert!(relative_eq!(
         rho(&m("rk3"), omega, 0.0),
         taylor(z, 3).norm(),
-        1e-9
+        max_relative = 1e-9
     ));
-    assert!(common::close(
+    assert!(relative_eq!(
         rho(&m("symplectic-euler"), omega, 0.0),
         common::symplectic_rho(omega),
-        1e-9
+        max_relative = 1e-9
     ));
-    assert!(common::close(
+    assert!(relative_eq!(
         rho(&m("leapfrog"), omega, 0.0),
         common::symplectic_rho(omega),
-        1e-9
+        max_relative = 1e-9
     ));
 }
 

@@ -4,6 +4,8 @@
 
 mod common;
 
+use approx::relative_eq;
+
 use num_complex::Complex64;
 use steplab::analysis::{
     amplification_matrix, amplification_matrix_n, cost_per_step, det2, eigenvalues,
@@ -149,16 +151,24 @@ fn non_symplectic_area_factors_in_closed_form() {
         let w2 = omega * omega;
         let det = |s: &str| det2(&amplification_matrix(&m(s), omega, 0.0).unwrap());
         // FE: det(I + A) = 1 + Ω² (area grows); BE: 1/(1 + Ω²) (shrinks); trapezoidal: 1.
-        assert!(common::close(det("forward-euler"), 1.0 + w2, 1e-14));
-        assert!(common::close(
+        assert!(relative_eq!(
+            det("forward-euler"),
+            1.0 + w2,
+            max_relative = 1e-14
+        ));
+        assert!(relative_eq!(
             det("backward-euler"),
             1.0 / (1.0 + w2),
-            1e-13
+            max_relative = 1e-13
         ));
         assert!((det("trapezoidal") - 1.0).abs() < 1e-14);
         // Liouville: the exact flow contracts by e^{−δ}.
         let e = exact_propagator(omega, 0.3);
-        assert!(common::close(det2(&e), (-0.3f64).exp(), 1e-13));
+        assert!(relative_eq!(
+            det2(&e),
+            (-0.3f64).exp(),
+            max_relative = 1e-13
+        ));
     }
 }
 
@@ -168,47 +178,47 @@ fn period_error_and_damping_ratio_in_closed_form() {
         // Trapezoidal: λ = (1 + iΩ/2)/(1 − iΩ/2), θ = 2·atan(Ω/2), no damping.
         let s = spectrum(&m("trapezoidal"), omega, 0.0).unwrap();
         let theta = 2.0 * (omega / 2.0).atan();
-        assert!(common::close(
+        assert!(relative_eq!(
             s.period_error.unwrap(),
             omega / theta - 1.0,
-            1e-10
+            max_relative = 1e-10
         ));
         assert!(s.damping_ratio.unwrap().abs() < 1e-14);
         // Backward Euler: λ = 1/(1 ∓ iΩ), θ = atan Ω, ρ = 1/√(1 + Ω²).
         let s = spectrum(&m("backward-euler"), omega, 0.0).unwrap();
         let theta = omega.atan();
-        assert!(common::close(
+        assert!(relative_eq!(
             s.period_error.unwrap(),
             omega / theta - 1.0,
-            1e-10
+            max_relative = 1e-10
         ));
-        assert!(common::close(
+        assert!(relative_eq!(
             s.damping_ratio.unwrap(),
             (1.0 + omega * omega).ln() / 2.0 / theta,
-            1e-10
+            max_relative = 1e-10
         ));
         // Symplectic Euler: cos θ = 1 − Ω²/2, ρ = 1: the period is too short.
         let s = spectrum(&m("symplectic-euler"), omega, 0.0).unwrap();
         let theta = (1.0 - omega * omega / 2.0).acos();
-        assert!(common::close(
+        assert!(relative_eq!(
             s.period_error.unwrap(),
             omega / theta - 1.0,
-            1e-10
+            max_relative = 1e-10
         ));
         assert!(s.period_error.unwrap() < 0.0);
         assert!(s.damping_ratio.unwrap().abs() < 1e-14);
         // RK4: λ = R(iΩ).
         let s = spectrum(&m("rk4"), omega, 0.0).unwrap();
         let r = common::taylor(Complex64::new(0.0, omega), 4);
-        assert!(common::close(
+        assert!(relative_eq!(
             s.period_error.unwrap(),
             omega / r.arg() - 1.0,
-            1e-10
+            max_relative = 1e-10
         ));
-        assert!(common::close(
+        assert!(relative_eq!(
             s.damping_ratio.unwrap(),
             -r.norm().ln() / r.arg(),
-            1e-10
+            max_relative = 1e-10
         ));
     }
 }

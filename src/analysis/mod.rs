@@ -7,6 +7,7 @@
 mod advise;
 mod eigen;
 mod exact;
+mod invariant;
 mod limits;
 mod linearise;
 mod spectrum;
@@ -15,6 +16,7 @@ mod sweep;
 pub use advise::{Advice, Verdict, advise, cost_per_step};
 pub use eigen::{Eig2, det2, eigenvalues, eigenvalues_2x2, spectral_radius};
 pub use exact::{exact_oscillates, exact_propagator, step_error};
+pub use invariant::{energy_error_bounds, invariant_quadratic};
 pub use limits::{
     ARTEFACT_SHIFT, ARTEFACT_TOLERANCE_FACTOR, BISECTION_RELATIVE, DEFAULT_MAX, DEFAULT_TOLERANCE,
     LADDER_RATIO, LADDER_START, Limit, LimitOptions, Limits, delta_monotone, delta_stable,

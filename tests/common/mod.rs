@@ -46,8 +46,3 @@ pub fn newmark_rho(beta: f64, gamma: f64, omega: f64) -> f64 {
 pub fn symplectic_rho(omega: f64) -> f64 {
     rho_quadratic(2.0 - omega * omega, 1.0)
 }
-
-/// Relative closeness.
-pub fn close(a: f64, b: f64, rel: f64) -> bool {
-    (a - b).abs() <= rel * b.abs().max(f64::MIN_POSITIVE)
-}

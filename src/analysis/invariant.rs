@@ -1,0 +1,72 @@
+//! Conserved quadratic forms of a linear step (a "modified energy").
+
+use super::linearise::Mat2;
+
+/// The symmetric positive-definite `Q` with `GᵀQG = Q`, if one exists
+/// (normalised to `Q₁₁ = 1`): `qᵀQq` is then conserved exactly by every step.
+///
+/// With `Q = [[p, s], [s, r]]` the condition is three linear equations in
+/// `(p, s, r)`; a conserved form exists when they have rank 2, and is the
+/// null vector, the cross product of two of the rows. For a step with
+/// `det G = 1` and a complex pair on the unit circle (symplectic Euler below
+/// its limit) it exists; where the step damps or amplifies it does not.
+pub fn invariant_quadratic(g: &Mat2) -> Option<Mat2> {
+    let [[a, b], [c, d]] = *g;
+    let rows = [
+        [a * a - 1.0, 2.0 * a * c, c * c],
+        [a * b, a * d + b * c - 1.0, c * d],
+        [b * b, 2.0 * b * d, d * d - 1.0],
+    ];
+    let cross = |u: &[f64; 3], v: &[f64; 3]| {
+        [
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
+        ]
+    };
+    let norm = |v: &[f64; 3]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let scale = rows
+        .iter()
+        .map(norm)
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
+    // The best-conditioned pair of rows gives the null vector.
+    let n = [
+        cross(&rows[0], &rows[1]),
+        cross(&rows[0], &rows[2]),
+        cross(&rows[1], &rows[2]),
+    ]
+    .into_iter()
+    .max_by(|u, v| norm(u).total_cmp(&norm(v)))?;
+    let size = norm(&n);
+    let nontrivial = size > 1e-12 * scale * scale;
+    if !nontrivial || n[0] == 0.0 {
+        return None;
+    }
+    // Rank 2: the null vector must also satisfy the third equation.
+    let residual = rows
+        .iter()
+        .map(|r| (r[0] * n[0] + r[1] * n[1] + r[2] * n[2]).abs())
+        .fold(0.0, f64::max);
+    if residual > 1e-9 * scale * size {
+        return None;
+    }
+    let (s, r) = (n[1] / n[0], n[2] / n[0]);
+    (r > 0.0 && r - s * s > 0.0).then_some([[1.0, s], [s, r]])
+}
+
+/// For a conserved `Q` and energy `E(q) = qᵀ·E·q`: the range of `E/E(q₀) − 1`
+/// over the ellipse `qᵀQq = q₀ᵀQq₀` (the generalised eigenvalues of `E` w.r.t. `Q`).
+pub fn energy_error_bounds(q: &Mat2, e: &Mat2, q0: [f64; 2]) -> (f64, f64) {
+    let form = |m: &Mat2, x: [f64; 2]| {
+        m[0][0] * x[0] * x[0] + 2.0 * m[0][1] * x[0] * x[1] + m[1][1] * x[1] * x[1]
+    };
+    // det(E − μQ) = 0: μ² det Q − μ·(e₁₁q₂₂ + e₂₂q₁₁ − 2e₁₂q₁₂) + det E = 0.
+    let det_q = q[0][0] * q[1][1] - q[0][1] * q[0][1];
+    let det_e = e[0][0] * e[1][1] - e[0][1] * e[0][1];
+    let mid = e[0][0] * q[1][1] + e[1][1] * q[0][0] - 2.0 * e[0][1] * q[0][1];
+    let disc = (mid * mid - 4.0 * det_q * det_e).max(0.0).sqrt();
+    let (lo, hi) = ((mid - disc) / (2.0 * det_q), (mid + disc) / (2.0 * det_q));
+    let c = form(q, q0) / form(e, q0);
+    (c * lo - 1.0, c * hi - 1.0)
+}

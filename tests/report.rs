@@ -1,0 +1,231 @@
+//! `steplab report`: every figure is well-formed SVG with its axis titles,
+//! output is deterministic, the markers and areas drawn are the computed ones.
+
+use std::collections::BTreeMap;
+use std::sync::OnceLock;
+
+use steplab::analysis::{LimitOptions, limits};
+use steplab::method::Method;
+use steplab::report::{ReportOptions, render, write_atomically};
+
+/// A smaller grid than the default keeps the debug-build test quick; the
+/// figures are otherwise the same.
+fn options() -> ReportOptions {
+    ReportOptions {
+        resolution: 120,
+        ..ReportOptions::default()
+    }
+}
+
+fn report() -> &'static BTreeMap<String, String> {
+    static FILES: OnceLock<BTreeMap<String, String>> = OnceLock::new();
+    FILES.get_or_init(|| render(options(), &|| {}).unwrap().into_iter().collect())
+}
+
+fn texts(svg: &str) -> Vec<String> {
+    let doc = roxmltree::Document::parse(svg).unwrap();
+    doc.descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text())
+        .map(|s| s.trim().to_string())
+        .collect()
+}
+
+#[test]
+fn every_svg_is_xml_with_axis_titles_and_readable_text() {
+    let files = report();
+    let svgs: Vec<_> = files.iter().filter(|(f, _)| f.ends_with(".svg")).collect();
+    assert_eq!(svgs.len(), 11 + 9, "11 stability maps and 9 other figures");
+    for (file, svg) in svgs {
+        let doc = roxmltree::Document::parse(svg).unwrap_or_else(|e| panic!("{file}: {e}"));
+        assert_eq!(doc.root_element().tag_name().name(), "svg");
+        let t = texts(svg);
+        let expect: &[&str] = match file.as_str() {
+            f if f.starts_with("stability-") => &["Ω = Δt·√K", "δ = Δt·D"],
+            "spectral-radius.svg" => &["Ω = Δt·√K", "ρ(G)"],
+            "damping-decay.svg" => &["δ = Δt·D", "r(δ)"],
+            "period-error.svg" => &["Ω = Δt·√K", "|period error|"],
+            "damping-ratio.svg" => &["Ω = Δt·√K", "|ξ|"],
+            "phase-space-area.svg" => &["x", "v"],
+            f if f.starts_with("energy-drift") => &["t / T (periods)", "|E − E₀| / E₀"],
+            "first-order-stability.svg" => &["Re Δt·λ", "Im Δt·λ"],
+            "newmark-family.svg" => &["β", "γ"],
+            other => panic!("unexpected figure {other}"),
+        };
+        for title in expect {
+            assert!(
+                t.iter().any(|s| s == title),
+                "{file}: axis title {title:?} missing"
+            );
+        }
+        // Tick labels at least 14 px (plotters writes size/1.24).
+        for node in doc.descendants().filter(|n| n.has_tag_name("text")) {
+            let size: f64 = node.attribute("font-size").unwrap().parse().unwrap();
+            assert!(size >= 14.0, "{file}: text {:?} at {size}px", node.text());
+        }
+        assert!(svg.len() < 300_000, "{file} is {} bytes", svg.len());
+    }
+}
+
+#[test]
+fn the_index_references_every_figure_and_the_limits() {
+    let files = report();
+    let index = &files["README.md"];
+    for file in files.keys().filter(|f| f.ends_with(".svg")) {
+        assert!(
+            index.contains(&format!("]({file})")),
+            "index does not embed {file}"
+        );
+    }
+    for m in Method::builtin() {
+        assert!(
+            index.contains(&format!("| {} |", m.name())),
+            "limits table lacks {m}"
+        );
+    }
+    // The summary's verdicts are measured: symplectic Euler is first order under gravity, leapfrog exact.
+    let row = |name: &str| {
+        index
+            .lines()
+            .filter(|l| l.starts_with(&format!("| {name} |")))
+            .nth(1)
+            .unwrap()
+            .to_string()
+    };
+    assert!(
+        row("symplectic-euler").contains("order 1.00"),
+        "{}",
+        row("symplectic-euler")
+    );
+    assert!(row("leapfrog").contains("exact"));
+    assert!(row("forward-euler").contains("unstable for every Δt"));
+}
+
+#[test]
+fn two_runs_give_identical_bytes() {
+    let again: BTreeMap<String, String> = render(options(), &|| {}).unwrap().into_iter().collect();
+    assert_eq!(&again, report());
+}
+
+#[test]
+fn limit_markers_are_the_computed_limits() {
+    let files = report();
+    for m in Method::builtin() {
+        let l = limits(&m, &LimitOptions::default());
+        let svg = &files[&format!("stability-{}.svg", m.name().replace([':', '=', ','], "-"))];
+        let t = texts(svg);
+        let drawn = |symbol: &str| -> Option<f64> {
+            t.iter().find_map(|s| {
+                s.strip_prefix(&format!("{symbol} = "))
+                    .map(|v| v.parse().unwrap())
+            })
+        };
+        for (symbol, limit) in [
+            ("Ω_stable", l.omega_stable),
+            ("δ_stable", l.delta_stable),
+            ("δ_monotone", l.delta_monotone),
+        ] {
+            match limit.value().filter(|v| *v <= 4.0) {
+                Some(v) => {
+                    let d = drawn(symbol).unwrap_or_else(|| panic!("{m}: no {symbol} marker"));
+                    assert!(
+                        (d - v).abs() <= 5e-5,
+                        "{m}: {symbol} drawn at {d}, computed {v}"
+                    );
+                }
+                None => assert!(
+                    drawn(symbol).is_none(),
+                    "{m}: {symbol} is beyond the plot but drawn"
+                ),
+            }
+        }
+    }
+}
+
+#[test]
+fn measured_polygon_areas_follow_det_g_to_the_n() {
+    for m in [
+        "forward-euler",
+        "backward-euler",
+        "symplectic-euler",
+        "rk4",
+        "trapezoidal",
+    ] {
+        let method: Method = m.parse().unwrap();
+        for (n, measured, predicted) in steplab::report::area_ratios(&method) {
+            assert!(
+                (measured / predicted - 1.0).abs() < 1e-12,
+                "{m} after {n} steps: {measured} vs {predicted}"
+            );
+        }
+    }
+    // And the prediction is the theory: det G = 1 + Ω² for forward Euler.
+    let fe: Method = "forward-euler".parse().unwrap();
+    let (n, _, predicted) = *steplab::report::area_ratios(&fe).last().unwrap();
+    assert!((predicted - (1.0f64 + 0.25 * 0.25).powi(n as i32)).abs() < 1e-12);
+}
+
+#[test]
+fn symplectic_energy_error_stays_within_the_conserved_form_bound() {
+    for (m, omega) in [
+        ("symplectic-euler", 0.1),
+        ("symplectic-euler", 1.9),
+        ("leapfrog", 1.9),
+        ("central-difference", 1.0),
+    ] {
+        let method: Method = m.parse().unwrap();
+        let bound = steplab::report::modified_energy_bound(&method, omega)
+            .expect("a conserved form exists");
+        let worst = steplab::report::energy_errors(&method, omega, 20_000)
+            .into_iter()
+            .fold(0.0, f64::max);
+        assert!(
+            worst <= bound * (1.0 + 1e-9),
+            "{m} at Ω = {omega}: error {worst} beyond bound {bound}"
+        );
+        assert!(
+            worst >= 0.5 * bound,
+            "{m}: the bound should be nearly reached ({worst} vs {bound})"
+        );
+    }
+    // No conserved form where the step damps or amplifies.
+    for m in ["forward-euler", "backward-euler", "rk4"] {
+        assert!(
+            steplab::report::modified_energy_bound(&m.parse().unwrap(), 0.5).is_none(),
+            "{m}"
+        );
+    }
+}
+
+#[test]
+fn writing_is_atomic_and_leaves_foreign_files_alone() {
+    let dir = std::env::temp_dir().join(format!("steplab-report-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("notes.txt"), "mine").unwrap();
+    let files = vec![
+        ("a.svg".to_string(), "<svg/>".to_string()),
+        ("README.md".to_string(), "# r".to_string()),
+    ];
+    write_atomically(&dir, &files).unwrap();
+    assert_eq!(
+        std::fs::read_to_string(dir.join("notes.txt")).unwrap(),
+        "mine"
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("a.svg")).unwrap(),
+        "<svg/>"
+    );
+    let leftovers: Vec<_> = std::fs::read_dir(std::env::temp_dir())
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| {
+            e.file_name()
+                .to_string_lossy()
+                .starts_with(&format!(".steplab-report-{}.steplab", std::process::id()))
+        })
+        .collect();
+    assert!(leftovers.is_empty(), "the staging folder is removed");
+    // An output path under a regular file cannot be written.
+    assert!(write_atomically(&dir.join("notes.txt").join("sub"), &files).is_err());
+}
