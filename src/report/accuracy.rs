@@ -65,37 +65,33 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
     };
     let reference = data.first().map_or(0.0, |d| d[SAMPLES / 2].0);
 
-    let period = line_chart(
-        &LineChart {
-            title: "Relative period error |T_num/T − 1|",
-            x_desc: "Ω = Δt·√K",
-            y_desc: "|period error|",
-            y_clip: Y_RANGE,
-            legend_title: "Method",
-            curves: curves(&|p| p.1),
-            methods,
-            extra_legend: vec![],
-        },
-        (OMEGA_MIN..w_max).log_scale(),
-        (Y_RANGE.0..Y_RANGE.1).log_scale(),
-        &|_| Ok(()),
-        &|_| Ok(()),
+    let chart = |title: &str, y_desc: &str, value: &dyn Fn(&(f64, f64, f64)) -> f64| {
+        line_chart(
+            &LineChart {
+                title,
+                x_desc: "Ω = Δt·√K",
+                y_desc,
+                y_clip: Y_RANGE,
+                legend_title: "Method",
+                curves: curves(value),
+                methods,
+                extra_legend: vec![],
+            },
+            (OMEGA_MIN..w_max).log_scale(),
+            (Y_RANGE.0..Y_RANGE.1).log_scale(),
+            &|_| Ok(()),
+            &|_| Ok(()),
+        )
+    };
+    let period = chart(
+        "Relative period error |T_num/T − 1|",
+        "|period error|",
+        &|p| p.1,
     )?;
-    let damping = line_chart(
-        &LineChart {
-            title: "Algorithmic damping ratio |ξ| = |ln ρ| / θ",
-            x_desc: "Ω = Δt·√K",
-            y_desc: "|ξ|",
-            y_clip: Y_RANGE,
-            legend_title: "Method",
-            curves: curves(&|p| p.2),
-            methods,
-            extra_legend: vec![],
-        },
-        (OMEGA_MIN..w_max).log_scale(),
-        (Y_RANGE.0..Y_RANGE.1).log_scale(),
-        &|_| Ok(()),
-        &|_| Ok(()),
+    let damping = chart(
+        "Algorithmic damping ratio |ξ| = |ln ρ| / θ",
+        "|ξ|",
+        &|p| p.2,
     )?;
     let short = names_where(methods, &data, |p| p.1 < 0.0);
     let undamped = names_where(methods, &data, |p| p.2.abs() < 1e-12);

@@ -15,23 +15,9 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
     let d_max = ctx.options.delta_max;
     // With K = 0 one eigenvalue of G is exactly 1 (position drifts freely),
     // so the other is r = det G.
-    let curves: Vec<Curve> = ctx
-        .options
-        .methods
-        .iter()
-        .map(|m| Curve {
-            method: *m,
-            points: (0..=SAMPLES)
-                .map(|i| {
-                    let d = d_max * i as f64 / SAMPLES as f64;
-                    (
-                        d,
-                        amplification_matrix(m, 0.0, d).map_or(f64::NAN, |g| det2(&g)),
-                    )
-                })
-                .collect(),
-        })
-        .collect();
+    let curves = sample_curves(&ctx.options.methods, d_max, SAMPLES, |m, d| {
+        amplification_matrix(m, 0.0, d).map_or(f64::NAN, |g| det2(&g))
+    });
     let spec = LineChart {
         title: "Velocity decay on a = −Dv: v₊ = r·v",
         x_desc: "δ = Δt·D",

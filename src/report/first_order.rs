@@ -54,22 +54,13 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
                 .methods()
                 .find(|(m, _)| *m == method)
                 .expect("selected from the context");
-            let mut chart = ChartBuilder::on(panel)
-                .caption(method.name(), font(AXIS))
-                .margin(12)
-                .x_label_area_size(55)
-                .y_label_area_size(70)
-                .build_cartesian_2d(RE.0..RE.1, IM.0..IM.1)?;
-            chart
-                .configure_mesh()
-                .disable_mesh()
-                .x_desc("Re Δt·λ")
-                .y_desc("Im Δt·λ")
-                .label_style(font(LABEL))
-                .axis_desc_style(font(AXIS))
-                .x_label_formatter(&|x| tick(*x))
-                .y_label_formatter(&|y| tick(*y))
-                .draw()?;
+            let mut chart = plane(
+                panel,
+                Frame::Panel,
+                &method.name(),
+                (RE, "Re Δt·λ"),
+                (IM, "Im Δt·λ"),
+            )?;
             let (dx, dy) = (
                 (RE.1 - RE.0) / SAMPLES as f64,
                 (IM.1 - IM.0) / SAMPLES as f64,
@@ -135,13 +126,7 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
                 "interval (oscillation, Ω_stable)",
                 "found by the limit search.",
             ];
-            for (i, l) in lines.iter().enumerate() {
-                panel.draw(&Text::new(
-                    l.to_string(),
-                    (30, 60 + 30 * i as i32),
-                    font(LABEL),
-                ))?;
-            }
+            text_panel(panel, &lines)?;
         }
         root.present()?;
     }

@@ -70,22 +70,13 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
         root.fill(&WHITE)?;
         let (plot, legend) = with_legend(&root);
-        let mut chart = ChartBuilder::on(&plot)
-            .caption("Newmark: Ω_crit = Δt·√K limit over (β, γ)", font(TITLE))
-            .margin(15)
-            .x_label_area_size(X_LABEL_AREA)
-            .y_label_area_size(Y_LABEL_AREA)
-            .build_cartesian_2d(BETA.0..BETA.1, GAMMA.0..GAMMA.1)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc("β")
-            .y_desc("γ")
-            .label_style(font(LABEL))
-            .axis_desc_style(font(AXIS))
-            .x_label_formatter(&|x| tick(*x))
-            .y_label_formatter(&|y| tick(*y))
-            .draw()?;
+        let mut chart = plane(
+            &plot,
+            Frame::Figure,
+            "Newmark: Ω_crit = Δt·√K limit over (β, γ)",
+            (BETA, "β"),
+            (GAMMA, "γ"),
+        )?;
         let mut cells = Vec::new();
         for (j, row) in rows.iter().enumerate() {
             let g0 = GAMMA.0 + j as f64 * dg;

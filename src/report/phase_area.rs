@@ -102,22 +102,13 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
         let panels = root.split_evenly((2, 3));
         for (panel, method) in panels.iter().zip(&methods) {
             let colour = method_colour(method, &ctx.options.methods);
-            let mut chart = ChartBuilder::on(panel)
-                .caption(method.name(), font(AXIS))
-                .margin(12)
-                .x_label_area_size(55)
-                .y_label_area_size(70)
-                .build_cartesian_2d(-RANGE..RANGE, -RANGE..RANGE)?;
-            chart
-                .configure_mesh()
-                .disable_mesh()
-                .x_desc("x")
-                .y_desc("v")
-                .label_style(font(LABEL))
-                .axis_desc_style(font(AXIS))
-                .x_label_formatter(&|x| tick(*x))
-                .y_label_formatter(&|y| tick(*y))
-                .draw()?;
+            let mut chart = plane(
+                panel,
+                Frame::Panel,
+                &method.name(),
+                ((-RANGE, RANGE), "x"),
+                ((-RANGE, RANGE), "v"),
+            )?;
             // The exact orbit of the disc's centre.
             chart.draw_series(LineSeries::new(
                 (0..=200).map(|i| {
@@ -162,13 +153,7 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
                 "a linear step maps a polygon to a",
                 "polygon, so the two agree exactly.",
             ];
-            for (i, l) in lines.iter().enumerate() {
-                panel.draw(&Text::new(
-                    l.to_string(),
-                    (30, 60 + 30 * i as i32),
-                    font(LABEL),
-                ))?;
-            }
+            text_panel(panel, &lines)?;
         }
         root.present()?;
     }

@@ -13,22 +13,9 @@ const RHO_MAX: f64 = 2.0;
 
 pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
     let w_max = ctx.options.omega_max;
-    let curves: Vec<Curve> = ctx
-        .options
-        .methods
-        .iter()
-        .map(|m| Curve {
-            method: *m,
-            points: (0..=SAMPLES)
-                .map(|i| {
-                    let w = w_max * i as f64 / SAMPLES as f64;
-                    let rho = amplification_matrix(m, w, 0.0)
-                        .map_or(f64::NAN, |g| Eig2::new(&g).spectral_radius());
-                    (w, rho)
-                })
-                .collect(),
-        })
-        .collect();
+    let curves = sample_curves(&ctx.options.methods, w_max, SAMPLES, |m, w| {
+        amplification_matrix(m, w, 0.0).map_or(f64::NAN, |g| Eig2::new(&g).spectral_radius())
+    });
     let spec = LineChart {
         title: "Spectral radius on the oscillator a = −Kx",
         x_desc: "Ω = Δt·√K",

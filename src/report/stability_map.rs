@@ -50,25 +50,13 @@ fn map(ctx: &Context, method: &Method, limits: &Limits) -> Draw<Figure> {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
         root.fill(&WHITE)?;
         let (plot, legend) = with_legend(&root);
-        let mut chart = ChartBuilder::on(&plot)
-            .caption(
-                format!("{name}: where it is stable and monotone"),
-                font(TITLE),
-            )
-            .margin(15)
-            .x_label_area_size(X_LABEL_AREA)
-            .y_label_area_size(Y_LABEL_AREA)
-            .build_cartesian_2d(0.0..o.omega_max, 0.0..o.delta_max)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc("Ω = Δt·√K")
-            .y_desc("δ = Δt·D")
-            .label_style(font(LABEL))
-            .axis_desc_style(font(AXIS))
-            .x_label_formatter(&|x| tick(*x))
-            .y_label_formatter(&|y| tick(*y))
-            .draw()?;
+        let mut chart = plane(
+            &plot,
+            Frame::Figure,
+            &format!("{name}: where it is stable and monotone"),
+            ((0.0, o.omega_max), "Ω = Δt·√K"),
+            ((0.0, o.delta_max), "δ = Δt·D"),
+        )?;
         chart.draw_series([Rectangle::new(
             [(0.0, 0.0), (o.omega_max, o.delta_max)],
             UNSTABLE.filled(),

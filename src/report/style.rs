@@ -316,3 +316,82 @@ where
     }
     Ok(svg)
 }
+
+/// A chart over a plane of two linear f64 axes.
+pub type Plane<'a, 'b> = ChartContext<
+    'a,
+    SVGBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// Whether a chart fills a figure or one panel of a grid of them.
+#[derive(Clone, Copy)]
+pub enum Frame {
+    Figure,
+    Panel,
+}
+
+/// A chart over `x × y` with plain axes (no grid): the caption, the axis
+/// titles and tick labels in the shared sizes.
+pub fn plane<'a, 'b>(
+    area: &'a Area<'b>,
+    frame: Frame,
+    caption: &str,
+    (x, x_desc): ((f64, f64), &str),
+    (y, y_desc): ((f64, f64), &str),
+) -> Draw<Plane<'a, 'b>> {
+    let (caption_size, margin, x_area, y_area) = match frame {
+        Frame::Figure => (TITLE, 15, X_LABEL_AREA, Y_LABEL_AREA),
+        Frame::Panel => (AXIS, 12, 55, 70),
+    };
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, font(caption_size))
+        .margin(margin)
+        .x_label_area_size(x_area)
+        .y_label_area_size(y_area)
+        .build_cartesian_2d(x.0..x.1, y.0..y.1)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style(font(LABEL))
+        .axis_desc_style(font(AXIS))
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
+        .draw()?;
+    Ok(chart)
+}
+
+/// Lines of explanation in a spare panel.
+pub fn text_panel(panel: &Area<'_>, lines: &[&str]) -> Draw {
+    for (i, l) in lines.iter().enumerate() {
+        panel.draw(&Text::new(
+            l.to_string(),
+            (30, 60 + 30 * i as i32),
+            font(LABEL),
+        ))?;
+    }
+    Ok(())
+}
+
+/// One curve per method: `value(method, x)` at `samples + 1` evenly spaced `x` in `[0, x_max]`.
+pub fn sample_curves(
+    methods: &[Method],
+    x_max: f64,
+    samples: usize,
+    value: impl Fn(&Method, f64) -> f64,
+) -> Vec<Curve> {
+    methods
+        .iter()
+        .map(|m| Curve {
+            method: *m,
+            points: (0..=samples)
+                .map(|i| {
+                    let x = x_max * i as f64 / samples as f64;
+                    (x, value(m, x))
+                })
+                .collect(),
+        })
+        .collect()
+}
