@@ -162,6 +162,7 @@ pub fn parse_spec(text: &str, file: &str) -> Result<CheckSpec, SpecFileError> {
     let options = LimitOptions {
         max: positive(&raw.max, "max", DEFAULT_MAX)?,
         tolerance: positive(&raw.rho_tolerance, "rho_tolerance", DEFAULT_TOLERANCE)?,
+        ..LimitOptions::default()
     };
     if raw.expect.is_empty() {
         return Err(at(

@@ -35,6 +35,13 @@ pub enum Command {
     /// Which method for a scene with stiffness K, damping D and step Δt? Every
     /// method judged there, recommended first.
     Advise(AdviseArgs),
+    /// Run a method on a scene (projectile, oscillator, damped, orbit, chain,
+    /// fireworks) with the same step code the analysis uses.
+    Simulate(SimulateArgs),
+    /// Error against cost for each method over a range of Δt on a scene.
+    WorkPrecision(StudyArgs),
+    /// Observed order of each method on a scene (least squares on log error against log Δt).
+    Converge(StudyArgs),
     /// The main job: every figure as SVG and an index README.md with captions and
     /// the limits tables, written atomically into --out (default reports/).
     Report(ReportArgs),
@@ -177,6 +184,71 @@ pub struct ReportArgs {
     pub resolution: u32,
     #[command(flatten)]
     pub tolerance: ToleranceArg,
+}
+
+/// A scene and its parameters.
+#[derive(Debug, Args)]
+pub struct SceneArgs {
+    /// projectile, oscillator, damped, orbit, chain or fireworks.
+    #[arg(long, value_name = "NAME", value_parser = clap::builder::PossibleValuesParser::new(steplab::scene::SCENE_NAMES))]
+    pub scene: String,
+    /// Stiffness K (oscillator, damped; spring stiffness of chain).
+    #[arg(long, value_name = "K", default_value_t = 1.0, value_parser = positive_finite, allow_negative_numbers = true)]
+    pub k: f64,
+    /// Damping D (damped, default 0.5; chain, default 0).
+    #[arg(long, value_name = "D", value_parser = non_negative_finite, allow_negative_numbers = true)]
+    pub d: Option<f64>,
+    /// Eccentricity of the orbit, 0 ≤ e < 1.
+    #[arg(long, value_name = "E", default_value_t = 0.6, value_parser = eccentricity, allow_negative_numbers = true)]
+    pub eccentricity: f64,
+    /// Particles of the chain (1 to 2000), or rockets of the fireworks.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=2000))]
+    pub particles: Option<u32>,
+    /// Random seed of the fireworks.
+    #[arg(long, value_name = "S", default_value_t = 7)]
+    pub seed: u64,
+}
+
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// Method spec.
+    #[arg(long, short, value_name = "M", value_parser = parse_method)]
+    pub method: Method,
+    /// Time step (default: one well inside every explicit limit of the scene).
+    #[arg(long, value_name = "H", value_parser = positive_finite, allow_negative_numbers = true)]
+    pub dt: Option<f64>,
+    /// Steps (default: about one period, or 10 s of fireworks).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=100_000_000))]
+    pub steps: Option<u64>,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+#[derive(Debug, Args)]
+pub struct StudyArgs {
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// Method spec (repeatable); all built-in methods when omitted.
+    #[arg(long, short, value_name = "M", value_parser = parse_method)]
+    pub method: Vec<Method>,
+    /// Runs per point; the wall time reported is their median (work-precision only).
+    #[arg(long, value_name = "R", default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub repeats: u32,
+    /// Also draw the result as an SVG here.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+fn eccentricity(text: &str) -> Result<f64, String> {
+    let e = non_negative_finite(text)?;
+    if e >= 1.0 {
+        return Err(format!("{text} is not below 1: an orbit needs 0 ≤ e < 1"));
+    }
+    Ok(e)
 }
 
 fn parse_method(text: &str) -> Result<Method, String> {

@@ -29,6 +29,7 @@ pub mod check;
 pub mod method;
 pub mod model;
 pub mod report;
+pub mod scene;
 
 pub use analysis::{Limit, LimitOptions, Limits, limits, spectrum};
 pub use method::{Integrator, Method};

@@ -102,18 +102,19 @@ impl Vector for DVector {
     }
 }
 
-/// `L` independent scalars stepped together: `L` points of a sweep at once.
+/// A fixed-size vector: a 2D position or velocity, or `L` independent
+/// scalars stepped together (`L` points of a sweep at once).
 ///
 /// Elementwise arithmetic on a fixed-size array compiles to SIMD
 /// instructions, so one pass of a method's scalar step code computes `L`
-/// amplification matrices. Bitwise the same as `L` scalar steps.
+/// amplification matrices, bitwise the same as `L` scalar steps.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Lanes<const L: usize>(pub [f64; L]);
+pub struct VecN<const L: usize>(pub [f64; L]);
 
-impl<const L: usize> Vector for Lanes<L> {
+impl<const L: usize> Vector for VecN<L> {
     #[inline]
     fn zeros_like(&self) -> Self {
-        Lanes([0.0; L])
+        VecN([0.0; L])
     }
     #[inline]
     fn axpy(&mut self, a: f64, x: &Self) {
@@ -139,38 +140,38 @@ impl<const L: usize> Vector for Lanes<L> {
     }
 }
 
-/// `L` scalar springs side by side, `a_l = −K_l·x_l − D_l·v_l` (see [`Lanes`]).
+/// `L` scalar springs side by side, `a_l = −K_l·x_l − D_l·v_l`: the sweeps' force on [`VecN`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SpringLanes<const L: usize> {
+pub struct LaneSprings<const L: usize> {
     /// Stiffness per lane.
     pub k: [f64; L],
     /// Damping per lane.
     pub d: [f64; L],
 }
 
-impl<const L: usize> Force<Lanes<L>> for SpringLanes<L> {
+impl<const L: usize> Force<VecN<L>> for LaneSprings<L> {
     #[inline]
-    fn accel(&self, x: &Lanes<L>, v: &Lanes<L>, _t: f64) -> Lanes<L> {
+    fn accel(&self, x: &VecN<L>, v: &VecN<L>, _t: f64) -> VecN<L> {
         // The same expression as `LinearForce` with a₀ = 0, so lanes match scalars bitwise.
-        Lanes(std::array::from_fn(|l| {
+        VecN(std::array::from_fn(|l| {
             0.0 - self.k[l] * x.0[l] - self.d[l] * v.0[l]
         }))
     }
     #[inline]
     fn solve_linearised(
         &self,
-        _x: &Lanes<L>,
-        _v: &Lanes<L>,
+        _x: &VecN<L>,
+        _v: &VecN<L>,
         _t: f64,
         cx: f64,
         cv: f64,
-        r: &Lanes<L>,
-    ) -> Result<Lanes<L>, StepError> {
+        r: &VecN<L>,
+    ) -> Result<VecN<L>, StepError> {
         let m: [f64; L] = std::array::from_fn(|l| 1.0 + cx * self.k[l] + cv * self.d[l]);
         if m.iter().any(|m| *m == 0.0 || !m.is_finite()) {
             return Err(StepError::Singular);
         }
-        Ok(Lanes(std::array::from_fn(|l| r.0[l] / m[l])))
+        Ok(VecN(std::array::from_fn(|l| r.0[l] / m[l])))
     }
     fn is_linear(&self) -> bool {
         true

@@ -76,6 +76,11 @@ pub struct LimitOptions {
     pub max: f64,
     /// Tolerance of `ρ ≤ 1 + tol`.
     pub tolerance: f64,
+    /// First value of the scan ([`LADDER_START`]).
+    pub ladder_start: f64,
+    /// Ratio between scanned values ([`LADDER_RATIO`]); coarser is faster
+    /// but may step over a narrow unstable band.
+    pub ladder_ratio: f64,
 }
 
 impl Default for LimitOptions {
@@ -83,6 +88,8 @@ impl Default for LimitOptions {
         LimitOptions {
             max: DEFAULT_MAX,
             tolerance: DEFAULT_TOLERANCE,
+            ladder_start: LADDER_START,
+            ladder_ratio: LADDER_RATIO,
         }
     }
 }
@@ -102,13 +109,14 @@ pub struct Limits {
 
 /// Largest `s ≤ max` with `holds(s′, tol)` for all scanned `s′ ≤ s`, to
 /// [`BISECTION_RELATIVE`].
-fn boundary(holds: &impl Fn(f64, f64) -> bool, tol: f64, max: f64) -> Limit {
-    if !holds(LADDER_START, tol) {
+fn boundary(holds: &impl Fn(f64, f64) -> bool, tol: f64, options: &LimitOptions) -> Limit {
+    let max = options.max;
+    if !holds(options.ladder_start, tol) {
         return Limit::Finite(0.0);
     }
-    let mut lo = LADDER_START;
+    let mut lo = options.ladder_start;
     while lo < max {
-        let hi = (lo * LADDER_RATIO).min(max);
+        let hi = (lo * options.ladder_ratio).min(max);
         if !holds(hi, tol) {
             let mut hi = hi;
             while hi - lo > BISECTION_RELATIVE * hi {
@@ -128,7 +136,7 @@ fn boundary(holds: &impl Fn(f64, f64) -> bool, tol: f64, max: f64) -> Limit {
 
 /// The limit of `holds`, with tolerance artefacts reported as 0 (see the module docs).
 pub fn limit_of(holds: impl Fn(f64, f64) -> bool, options: &LimitOptions) -> Limit {
-    let strict = boundary(&holds, options.tolerance, options.max);
+    let strict = boundary(&holds, options.tolerance, options);
     let Limit::Finite(value) = strict else {
         return strict;
     };
@@ -138,7 +146,7 @@ pub fn limit_of(holds: impl Fn(f64, f64) -> bool, options: &LimitOptions) -> Lim
     let loose = boundary(
         &holds,
         options.tolerance * ARTEFACT_TOLERANCE_FACTOR,
-        options.max,
+        options,
     );
     let moved = match loose {
         Limit::Finite(l) => (l - value).abs() > ARTEFACT_SHIFT * value,

@@ -7,7 +7,7 @@
 use faer::Mat;
 
 use crate::method::{Integrator, State};
-use crate::model::{Force, Lanes, LinearForce, SpringLanes, StepError, Vector};
+use crate::model::{Force, LaneSprings, LinearForce, StepError, VecN, Vector};
 
 /// A 2×2 matrix, row-major: `m[i][j]`.
 pub type Mat2 = [[f64; 2]; 2];
@@ -32,19 +32,19 @@ pub fn amplification_matrix<M: Integrator + ?Sized>(
     Ok(g)
 }
 
-/// `G(Ω_l, δ_l)` for `L` points at once: the same step code on [`Lanes`];
+/// `G(Ω_l, δ_l)` for `L` points at once: the same step code on [`VecN`];
 /// `g[i][j].0[l]` is entry `(i, j)` of point `l`'s matrix.
 #[inline]
 pub fn amplification_matrices<M: Integrator + ?Sized, const L: usize>(
     method: &M,
     omega: &[f64; L],
     delta: &[f64; L],
-) -> Result<[[Lanes<L>; 2]; 2], StepError> {
-    let force = SpringLanes {
+) -> Result<[[VecN<L>; 2]; 2], StepError> {
+    let force = LaneSprings {
         k: std::array::from_fn(|l| omega[l] * omega[l]),
         d: *delta,
     };
-    let (one, zero) = (Lanes([1.0; L]), Lanes([0.0; L]));
+    let (one, zero) = (VecN([1.0; L]), VecN([0.0; L]));
     let mut g = [[zero; 2]; 2];
     for (j, (x, v)) in [(one, zero), (zero, one)].into_iter().enumerate() {
         let mut state = State::new(x, v, 0.0);

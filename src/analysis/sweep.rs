@@ -109,7 +109,7 @@ pub fn classify_point<M: Integrator + ?Sized>(
     }
 }
 
-/// Points classified together: one pass of the step code on [`crate::model::Lanes`].
+/// Points classified together: one pass of the step code on [`crate::model::VecN`].
 pub const LANES: usize = 4;
 
 /// [`classify_point`] for [`LANES`] points at once: the same arithmetic, so the

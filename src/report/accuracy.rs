@@ -59,6 +59,7 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
             .zip(&data)
             .map(|(m, d)| Curve {
                 method: *m,
+                label: None,
                 points: d.iter().map(|p| (p.0, magnitude(value(p)))).collect(),
             })
             .collect()

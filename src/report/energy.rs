@@ -110,7 +110,11 @@ fn figure(ctx: &Context, setting: &Setting) -> Draw<Figure> {
                     (period_of((b + 1) * per_bucket), worst.max(Y_RANGE.0))
                 })
                 .collect();
-            Curve { method: *m, points }
+            Curve {
+                method: *m,
+                points,
+                label: None,
+            }
         })
         .collect();
     let bounds: Vec<(Method, f64)> = methods

@@ -6,18 +6,23 @@
 //! written atomically ([`write_atomically`]).
 
 mod accuracy;
+mod chain_limit;
 mod damping;
 mod energy;
+mod fireworks;
 mod first_order;
 mod index;
 mod newmark_plane;
+mod orbit_paths;
 mod phase_area;
 mod spectral_radius;
 mod stability_map;
+mod studies;
 pub mod style;
 
 pub use energy::{energy_errors, modified_energy_bound};
 pub use phase_area::{area_ratios, shoelace};
+pub use studies::{convergence_svg, work_precision_svg};
 
 use std::fs;
 use std::io;
@@ -107,7 +112,7 @@ pub struct Figure {
 type Render = fn(&Context) -> style::Draw<Vec<Figure>>;
 
 /// Every figure kind, in index order.
-const KINDS: [Render; 8] = [
+const KINDS: [Render; 12] = [
     stability_map::figures,
     spectral_radius::figures,
     damping::figures,
@@ -116,6 +121,10 @@ const KINDS: [Render; 8] = [
     energy::figures,
     first_order::figures,
     newmark_plane::figures,
+    studies::figures,
+    orbit_paths::figures,
+    chain_limit::figures,
+    fireworks::figures,
 ];
 
 /// How many progress steps [`render`] reports.

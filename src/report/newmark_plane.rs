@@ -43,6 +43,7 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
     let options = LimitOptions {
         max: MAX,
         tolerance: ctx.options.tolerance,
+        ..LimitOptions::default()
     };
     let (nb, ng) = CELLS;
     let (db, dg) = (

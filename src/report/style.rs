@@ -260,6 +260,8 @@ pub struct LineChart<'a> {
 pub struct Curve {
     pub method: Method,
     pub points: Vec<(f64, f64)>,
+    /// Legend text, when more than the method's name.
+    pub label: Option<String>,
 }
 
 /// Draws a line chart with one curve per method, a legend beside it,
@@ -310,6 +312,11 @@ where
         over(&mut chart)?;
         let drawn: Vec<Method> = spec.curves.iter().map(|c| c.method).collect();
         let mut entries = method_entries(&drawn, spec.methods);
+        for (e, c) in entries.iter_mut().zip(&spec.curves) {
+            if let Some(label) = &c.label {
+                e.label = label.clone();
+            }
+        }
         entries.extend(spec.extra_legend.iter().cloned());
         draw_legend(&legend, spec.legend_title, &entries, 60)?;
         root.present()?;
@@ -386,6 +393,7 @@ pub fn sample_curves(
         .iter()
         .map(|m| Curve {
             method: *m,
+            label: None,
             points: (0..=samples)
                 .map(|i| {
                     let x = x_max * i as f64 / samples as f64;

@@ -1,0 +1,77 @@
+//! Constant gravity in 2D: the notes' first test equation.
+
+use super::Scene;
+use crate::model::{Force, StepError, VecN};
+
+/// Constant acceleration `a = g`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gravity {
+    /// The acceleration.
+    pub g: [f64; 2],
+}
+
+impl Force<VecN<2>> for Gravity {
+    fn accel(&self, _x: &VecN<2>, _v: &VecN<2>, _t: f64) -> VecN<2> {
+        VecN(self.g)
+    }
+    /// The Jacobians vanish: the system is the identity.
+    fn solve_linearised(
+        &self,
+        _x: &VecN<2>,
+        _v: &VecN<2>,
+        _t: f64,
+        _cx: f64,
+        _cv: f64,
+        r: &VecN<2>,
+    ) -> Result<VecN<2>, StepError> {
+        Ok(*r)
+    }
+    fn is_linear(&self) -> bool {
+        true
+    }
+    fn is_velocity_free(&self) -> bool {
+        true
+    }
+}
+
+/// A projectile thrown from the origin under gravity `(0, −g)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Projectile {
+    /// Gravity, acting downwards.
+    pub force: Gravity,
+    /// Launch velocity.
+    pub v0: [f64; 2],
+}
+
+impl Default for Projectile {
+    fn default() -> Self {
+        Projectile {
+            force: Gravity { g: [0.0, -9.81] },
+            v0: [3.0, 10.0],
+        }
+    }
+}
+
+impl Scene for Projectile {
+    type V = VecN<2>;
+    type F = Gravity;
+    fn force(&self) -> &Gravity {
+        &self.force
+    }
+    fn initial(&self) -> (VecN<2>, VecN<2>) {
+        (VecN([0.0; 2]), VecN(self.v0))
+    }
+    /// `x = v₀t + gt²/2`, `v = v₀ + gt`.
+    fn exact(&self, t: f64) -> Option<(VecN<2>, VecN<2>)> {
+        let g = self.force.g;
+        Some((
+            VecN(std::array::from_fn(|i| self.v0[i] * t + 0.5 * g[i] * t * t)),
+            VecN(std::array::from_fn(|i| self.v0[i] + g[i] * t)),
+        ))
+    }
+    /// Kinetic plus potential energy `|v|²/2 − g·x`.
+    fn energy(&self, x: &VecN<2>, v: &VecN<2>) -> Option<f64> {
+        let g = self.force.g;
+        Some(0.5 * (v.0[0] * v.0[0] + v.0[1] * v.0[1]) - (g[0] * x.0[0] + g[1] * x.0[1]))
+    }
+}
