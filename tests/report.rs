@@ -35,7 +35,11 @@ fn texts(svg: &str) -> Vec<String> {
 fn every_svg_is_xml_with_axis_titles_and_readable_text() {
     let files = report();
     let svgs: Vec<_> = files.iter().filter(|(f, _)| f.ends_with(".svg")).collect();
-    assert_eq!(svgs.len(), 11 + 9, "11 stability maps and 9 other figures");
+    assert_eq!(
+        svgs.len(),
+        11 + 16,
+        "11 stability maps and 16 other figures"
+    );
     for (file, svg) in svgs {
         let doc = roxmltree::Document::parse(svg).unwrap_or_else(|e| panic!("{file}: {e}"));
         assert_eq!(doc.root_element().tag_name().name(), "svg");
@@ -50,6 +54,11 @@ fn every_svg_is_xml_with_axis_titles_and_readable_text() {
             f if f.starts_with("energy-drift") => &["t / T (periods)", "|E − E₀| / E₀"],
             "first-order-stability.svg" => &["Re Δt·λ", "Im Δt·λ"],
             "newmark-family.svg" => &["β", "γ"],
+            f if f.starts_with("work-precision-") => &["force evaluations", "final position error"],
+            f if f.starts_with("convergence-") => &["Δt", "max |x − x_exact|"],
+            "orbit-trajectories.svg" => &["x", "y"],
+            "chain-limit.svg" => &["N particles", "Δt limit"],
+            "fireworks.svg" => &[],
             other => panic!("unexpected figure {other}"),
         };
         for title in expect {

@@ -1,0 +1,206 @@
+//! Scenes against exact solutions and invariants, and methods run where they fail.
+
+use steplab::analysis::{Limit, LimitOptions, omega_stable};
+use steplab::method::Method;
+use steplab::scene::{BuiltinScene, Chain, Orbit, Oscillator, Projectile, chain_step_limit, run};
+
+fn m(spec: &str) -> Method {
+    spec.parse().unwrap()
+}
+
+#[test]
+fn observed_orders_on_the_oscillator() {
+    let scene = BuiltinScene::Oscillator(Oscillator::new(1.0, 0.0));
+    for (spec, order) in [
+        ("forward-euler", 1.0),
+        ("backward-euler", 1.0),
+        ("symplectic-euler", 1.0),
+        ("trapezoidal", 2.0),
+        ("leapfrog", 2.0),
+        ("newmark-average-acceleration", 2.0),
+        ("central-difference", 2.0),
+        ("rk3", 3.0),
+        ("rk4", 4.0),
+    ] {
+        let c = scene.convergence(&m(spec));
+        let observed = c.order.expect("not exact on the oscillator");
+        assert!(
+            (observed - order).abs() <= 0.2,
+            "{spec}: observed order {observed}, theory {order}"
+        );
+    }
+}
+
+#[test]
+fn projectile_positions_are_exact_or_off_by_a_dt_t_over_2() {
+    let scene = Projectile::default();
+    let (dt, steps) = (0.01, 200);
+    let t = dt * steps as f64;
+    for spec in ["leapfrog", "trapezoidal", "rk3", "rk4"] {
+        let r = run(&scene, &m(spec), dt, steps);
+        assert!(
+            r.max_position_error.unwrap() < 1e-12,
+            "{spec}: {:?}",
+            r.max_position_error
+        );
+    }
+    // Symplectic Euler: x_n = exact + g·Δt·t/2 (first order), the velocity exact.
+    let r = run(&scene, &m("symplectic-euler"), dt, steps);
+    let offset = 9.81 * dt * t / 2.0;
+    assert!(
+        (r.final_position_error.unwrap() - offset).abs() < 1e-12,
+        "{:?} vs {offset}",
+        r.final_position_error
+    );
+    let exact_vy = scene.v0[1] - 9.81 * t;
+    assert!((r.final_state.v[1] - exact_vy).abs() < 1e-12);
+    // Exactness does not depend on the step: a coarse step is just as exact.
+    assert!(
+        run(&scene, &m("leapfrog"), 0.5, 4)
+            .final_position_error
+            .unwrap()
+            < 1e-13
+    );
+}
+
+#[test]
+fn orbit_energy_bounded_for_symplectic_euler_growing_for_forward_euler() {
+    let orbit = Orbit::default();
+    let dt = 0.05;
+    let steps = (1000.0 * std::f64::consts::TAU / dt) as usize; // 1000 orbits
+    let se = run(&orbit, &m("symplectic-euler"), dt, steps);
+    assert!(!se.diverged && se.steps_taken == steps);
+    // Bounded: the largest error over 1000 orbits is no larger than over the first ten.
+    let first = run(&orbit, &m("symplectic-euler"), dt, steps / 100);
+    assert!(
+        se.max_energy_error.unwrap() <= 1.05 * first.max_energy_error.unwrap(),
+        "{:?} vs {:?}",
+        se.max_energy_error,
+        first.max_energy_error
+    );
+    // Forward Euler gains energy orbit after orbit (secular drift, about linear
+    // while small): ten orbits cost it well over five times the first one's error.
+    let one = (std::f64::consts::TAU / 0.001) as usize;
+    let fe_one = run(&orbit, &m("forward-euler"), 0.001, one);
+    let fe_ten = run(&orbit, &m("forward-euler"), 0.001, 10 * one);
+    assert!(fe_ten.max_energy_error.unwrap() > 5.0 * fe_one.max_energy_error.unwrap());
+    let fe = run(&orbit, &m("forward-euler"), dt, steps / 10);
+    // Angular momentum: conserved to round-off by the symplectic methods (a central force
+    // kicks v parallel to x), not by forward Euler.
+    for spec in ["symplectic-euler", "leapfrog", "central-difference"] {
+        let r = run(&orbit, &m(spec), dt, steps / 10);
+        assert!(
+            r.max_angular_momentum_error.unwrap() < 1e-11,
+            "{spec}: {:?}",
+            r.max_angular_momentum_error
+        );
+    }
+    assert!(fe.max_angular_momentum_error.unwrap() > 1e-3);
+}
+
+#[test]
+fn orbit_implicit_methods_solve_the_nonlinear_step() {
+    let orbit = Orbit::default();
+    for spec in ["backward-euler", "trapezoidal", "fox-goodwin"] {
+        let r = run(&orbit, &m(spec), 0.01, 628);
+        assert!(
+            r.step_error.is_none() && !r.diverged,
+            "{spec}: {:?}",
+            r.step_error
+        );
+        assert!(
+            r.linear_solves > 628,
+            "{spec}: Newton iterates on the nonlinear force"
+        );
+    }
+    // The trapezoidal rule is second order on the orbit too.
+    let e1 = run(&orbit, &m("trapezoidal"), 0.01, 628)
+        .max_position_error
+        .unwrap();
+    let e2 = run(&orbit, &m("trapezoidal"), 0.005, 1256)
+        .max_position_error
+        .unwrap();
+    assert!(((e1 / e2).log2() - 2.0).abs() < 0.2);
+}
+
+#[test]
+fn oscillator_just_inside_bounded_just_outside_diverges() {
+    let scene = Oscillator::new(1.0, 0.0);
+    let mut tested = 0;
+    for method in Method::builtin() {
+        let Limit::Finite(w) = omega_stable(&method, &LimitOptions::default()) else {
+            continue;
+        };
+        if w == 0.0 {
+            continue;
+        }
+        let inside = run(&scene, &method, 0.995 * w, 200_000);
+        assert!(
+            !inside.diverged && inside.steps_taken == 200_000,
+            "{method}: diverged inside"
+        );
+        assert!(
+            inside.max_energy_error.unwrap() < 1e3,
+            "{method}: {:?}",
+            inside.max_energy_error
+        );
+        let outside = run(&scene, &method, 1.005 * w, 200_000);
+        assert!(outside.diverged, "{method}: did not diverge at 1.005·limit");
+        tested += 1;
+    }
+    assert_eq!(tested, 7);
+}
+
+#[test]
+fn chain_limit_is_the_single_oscillator_limit_at_the_highest_mode() {
+    let options = LimitOptions {
+        max: 10.0,
+        ladder_start: 1e-3,
+        ladder_ratio: 1.05,
+        ..LimitOptions::default()
+    };
+    for n in [1, 3, 8] {
+        let chain = Chain::new(n, 2.0, 0.0);
+        let omega_max =
+            2.0 * 2f64.sqrt() * (n as f64 * std::f64::consts::PI / (2.0 * (n as f64 + 1.0))).sin();
+        for spec in ["symplectic-euler", "rk4", "fox-goodwin"] {
+            let single = omega_stable(&m(spec), &LimitOptions::default())
+                .value()
+                .unwrap();
+            let limit = chain_step_limit(&m(spec), &chain, &options)
+                .value()
+                .unwrap();
+            assert!(
+                (limit - single / omega_max).abs() < 1e-9 * limit,
+                "{spec}, N = {n}: {limit} vs {}",
+                single / omega_max
+            );
+            // The real step, just inside and just outside.
+            let inside = run(&chain, &m(spec), 0.995 * single / omega_max, 20_000);
+            assert!(!inside.diverged, "{spec}, N = {n}: diverged inside");
+            let outside = run(&chain, &m(spec), 1.005 * single / omega_max, 20_000);
+            assert!(outside.diverged, "{spec}, N = {n}: bounded outside");
+        }
+        // Implicit methods stay stable at any step: the coupled solve is exact.
+        let be = chain_step_limit(&m("backward-euler"), &chain, &options);
+        assert_eq!(be, Limit::Unbounded);
+        let r = run(&chain, &m("trapezoidal"), 50.0, 100);
+        assert!(
+            !r.diverged && r.max_energy_error.unwrap() < 1e-10,
+            "trapezoidal conserves the chain's energy at Δt = 50"
+        );
+    }
+}
+
+#[test]
+fn damped_oscillator_exact_in_all_three_regimes() {
+    // RK4 at a small step tracks e^{At} for under-, critically and over-damped motion.
+    for d in [0.5, 2.0, 5.0] {
+        let r = run(&Oscillator::new(1.0, d), &m("rk4"), 0.001, 5000);
+        assert!(
+            r.max_position_error.unwrap() < 1e-12,
+            "D = {d}: {:?}",
+            r.max_position_error
+        );
+    }
+}
