@@ -156,8 +156,12 @@ impl Particles {
 /// Gravity of the show.
 pub const GRAVITY: [f64; 2] = [0.0, -9.81];
 
+/// Particles per parallel task: large enough to amortise the task, small
+/// enough to balance two cores.
+const CHUNK: usize = 4096;
+
 /// Steps every particle once: the method's step on each particle's (x, v).
-/// Parallel over particles; nothing is allocated per particle.
+/// Parallel over chunks of particles; nothing is allocated per particle.
 pub fn step_particles<M: Integrator>(
     method: &M,
     p: &mut Particles,
@@ -165,23 +169,31 @@ pub fn step_particles<M: Integrator>(
     t: f64,
     dt: f64,
 ) -> Result<(), StepError> {
-    (
-        p.x.par_iter_mut(),
-        p.v.par_iter_mut(),
-        p.age.par_iter_mut(),
-        p.rocket.par_iter(),
-    )
-        .into_par_iter()
-        .try_for_each(|(x, v, age, rocket)| {
-            let force = Drag {
-                g: GRAVITY,
-                c: if *rocket { 0.1 * drag } else { drag },
-            };
-            let mut s = State::new(VecN(*x), VecN(*v), t);
-            method.step(&force, &mut s, dt)?;
-            *x = s.x.0;
-            *v = s.v.0;
-            *age += dt;
+    let rocket_drag = Drag {
+        g: GRAVITY,
+        c: 0.1 * drag,
+    };
+    let spark_drag = Drag {
+        g: GRAVITY,
+        c: drag,
+    };
+    p.x.par_chunks_mut(CHUNK)
+        .zip(p.v.par_chunks_mut(CHUNK))
+        .zip(p.age.par_chunks_mut(CHUNK))
+        .zip(p.rocket.par_chunks(CHUNK))
+        .try_for_each(|(((xs, vs), ages), rockets)| {
+            for i in 0..xs.len() {
+                let force = if rockets[i] {
+                    &rocket_drag
+                } else {
+                    &spark_drag
+                };
+                let mut s = State::new(VecN(xs[i]), VecN(vs[i]), t);
+                method.step(force, &mut s, dt)?;
+                xs[i] = s.x.0;
+                vs[i] = s.v.0;
+                ages[i] += dt;
+            }
             Ok(())
         })
 }
