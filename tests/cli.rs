@@ -504,3 +504,157 @@ fn report_writes_into_out_and_refuses_unwritable_folders() {
     assert_bad_input(&["report", "--resolution", "1"], "resolution");
     assert_bad_input(&["report", "--omega-max", "0"], "> 0");
 }
+
+#[test]
+fn simulate_converge_and_work_precision_from_the_command_line() {
+    let o = steplab(&[
+        "simulate", "--scene", "damped", "--k", "4", "--d", "1", "-m", "rk4", "--dt", "0.01",
+        "--steps", "300", "--format", "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    for key in [
+        "final",
+        "max_energy_error",
+        "final_energy_error",
+        "diverged",
+        "force_evaluations",
+        "wall_seconds",
+    ] {
+        assert!(v.get(key).is_some(), "simulate JSON lacks {key}");
+    }
+    assert_eq!(
+        v["force_evaluations"],
+        4 * 300,
+        "RK4: four evaluations per step"
+    );
+    // Global RK4 error ≈ t·ω⁵Δt⁴/120 ≈ 8e-9 here (ω ≈ 2, t = 3).
+    assert!(v["max_position_error"].as_f64().unwrap() < 1e-8);
+    // Forward Euler on the oscillator diverges (energy past 10⁶ × start) and stops there.
+    let o = steplab(&[
+        "simulate",
+        "--scene",
+        "oscillator",
+        "-m",
+        "forward-euler",
+        "--dt",
+        "0.5",
+        "--steps",
+        "100000",
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["diverged"], true);
+    assert!(v["steps_taken"].as_u64().unwrap() < 100_000);
+    // Fireworks runs, deterministically in everything but time.
+    let fw = |_: ()| {
+        let o = steplab(&[
+            "simulate",
+            "--scene",
+            "fireworks",
+            "-m",
+            "symplectic-euler",
+            "--steps",
+            "600",
+            "--format",
+            "json",
+        ]);
+        let mut v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        v["wall_seconds"] = serde_json::Value::Null;
+        v
+    };
+    let first = fw(());
+    assert!(first["particle_steps"].as_u64().unwrap() > 0);
+    assert_eq!(first, fw(()));
+    // converge: JSON [{method, order}].
+    let o = steplab(&[
+        "converge",
+        "--scene",
+        "oscillator",
+        "-m",
+        "rk4",
+        "-m",
+        "leapfrog",
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v[0]["method"], "rk4");
+    assert!((v[0]["order"].as_f64().unwrap() - 4.0).abs() < 0.2);
+    assert!((v[1]["order"].as_f64().unwrap() - 2.0).abs() < 0.2);
+    // work-precision: points with cost and error, and an SVG when asked.
+    let svg = std::env::temp_dir().join(format!("steplab-wp-{}.svg", std::process::id()));
+    let o = steplab(&[
+        "work-precision",
+        "--scene",
+        "orbit",
+        "-m",
+        "rk4",
+        "--repeats",
+        "1",
+        "--format",
+        "csv",
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = stdout(&o);
+    assert!(
+        csv.starts_with("method,dt,steps,final_position_error,max_energy_error,force_evaluations")
+    );
+    assert_eq!(csv.lines().count(), 1 + 12);
+    roxmltree::Document::parse(&std::fs::read_to_string(&svg).unwrap()).unwrap();
+    // Bad input.
+    assert_bad_input(&["simulate", "--scene", "planet", "-m", "rk4"], "planet");
+    assert_bad_input(
+        &[
+            "simulate",
+            "--scene",
+            "orbit",
+            "--eccentricity",
+            "1",
+            "-m",
+            "rk4",
+        ],
+        "below 1",
+    );
+    assert_bad_input(
+        &[
+            "simulate",
+            "--scene",
+            "oscillator",
+            "--d",
+            "0.5",
+            "-m",
+            "rk4",
+        ],
+        "damped",
+    );
+    assert_bad_input(
+        &[
+            "simulate",
+            "--scene",
+            "chain",
+            "--particles",
+            "0",
+            "-m",
+            "rk4",
+        ],
+        "particles",
+    );
+    assert_bad_input(
+        &[
+            "simulate",
+            "--scene",
+            "oscillator",
+            "-m",
+            "rk4",
+            "--dt",
+            "0",
+        ],
+        "> 0",
+    );
+    assert_bad_input(&["converge", "--scene", "fireworks"], "no exact solution");
+    assert_bad_input(&["work-precision", "--scene", "chain"], "no exact solution");
+}
