@@ -66,11 +66,8 @@ pub fn figures(_ctx: &Context) -> Draw<Vec<Figure>> {
     let method = Method::SymplecticEuler;
     let options = FireworksOptions::default();
     let (trails, t, live) = busiest_trails(&method, options);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (1200, 820)).into_drawing_area();
-        root.fill(&RGBColor(8, 10, 28))?;
-        let mut chart = ChartBuilder::on(&root)
+    let svg = render_svg((1200, 820), &RGBColor(8, 10, 28), |root| {
+        let mut chart = ChartBuilder::on(root)
             .caption(
                 format!(
                     "Fireworks at t = {t:.2} s: {live} live particles (symplectic Euler, Δt = {DT})"
@@ -98,8 +95,8 @@ pub fn figures(_ctx: &Context) -> Draw<Vec<Figure>> {
                 }
             }
         }
-        root.present()?;
-    }
+        Ok(())
+    })?;
     Ok(vec![Figure {
         file: "fireworks.svg".into(),
         title: "Fireworks".into(),

@@ -39,11 +39,8 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
         return Ok(vec![]);
     }
     let tol = ctx.options.tolerance;
-    let mut svg = String::new();
     let mut intervals = Vec::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (1500, 1040)).into_drawing_area();
-        root.fill(&WHITE)?;
+    let svg = render_svg((1500, 1040), &WHITE, |root| {
         let root = root.titled(
             "First-order motion x' = λx: where |R(Δt·λ)| ≤ 1 (blue)",
             font(TITLE),
@@ -128,8 +125,8 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
             ];
             text_panel(panel, &lines)?;
         }
-        root.present()?;
-    }
+        Ok(())
+    })?;
     Ok(vec![Figure {
         file: "first-order-stability.svg".into(),
         title: "First-order motion: stability regions".into(),

@@ -66,11 +66,8 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
                 .collect()
         })
         .collect();
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE)?;
-        let (plot, legend) = with_legend(&root);
+    let svg = render_svg(SIZE, &WHITE, |root| {
+        let (plot, legend) = with_legend(root);
         let mut chart = plane(
             &plot,
             Frame::Figure,
@@ -121,8 +118,8 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
             })
             .collect();
         draw_legend(&legend, "Ω_crit", &entries, 60)?;
-        root.present()?;
-    }
+        Ok(())
+    })?;
     Ok(vec![Figure {
         file: "newmark-family.svg".into(),
         title: "The Newmark family".into(),

@@ -20,11 +20,7 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
     let methods = &ctx.options.methods;
     let columns = 4;
     let rows = methods.len().div_ceil(columns).max(1);
-    let mut svg = String::new();
-    {
-        let root =
-            SVGBackend::with_string(&mut svg, (1500, 380 * rows as u32 + 60)).into_drawing_area();
-        root.fill(&WHITE)?;
+    let svg = render_svg((1500, 380 * rows as u32 + 60), &WHITE, |root| {
         let root = root.titled(
             &format!(
                 "Kepler orbit, e = 0.6, Δt = {DT}, {ORBITS} orbits: the exact ellipse in grey"
@@ -70,8 +66,8 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
             ))?;
             chart.draw_series([Circle::new((0.0, 0.0), 5, RGBColor(230, 160, 0).filled())])?;
         }
-        root.present()?;
-    }
+        Ok(())
+    })?;
     Ok(vec![Figure {
         file: "orbit-trajectories.svg".into(),
         title: "Orbit trajectories".into(),

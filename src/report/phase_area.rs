@@ -90,11 +90,8 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
     if methods.is_empty() {
         return Ok(vec![]);
     }
-    let mut svg = String::new();
     let mut summary = Vec::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (1500, 1040)).into_drawing_area();
-        root.fill(&WHITE)?;
+    let svg = render_svg((1500, 1040), &WHITE, |root| {
         let root = root.titled(
             "Phase-space area: a disc of states moved by each method (x'' = −x, Δt = 0.25)",
             font(TITLE),
@@ -155,8 +152,8 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
             ];
             text_panel(panel, &lines)?;
         }
-        root.present()?;
-    }
+        Ok(())
+    })?;
     Ok(vec![Figure {
         file: "phase-space-area.svg".into(),
         title: "Phase-space area".into(),

@@ -45,11 +45,8 @@ fn map(ctx: &Context, method: &Method, limits: &Limits) -> Draw<Figure> {
     }
     .points(method);
     let name = method.name();
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE)?;
-        let (plot, legend) = with_legend(&root);
+    let svg = render_svg(SIZE, &WHITE, |root| {
+        let (plot, legend) = with_legend(root);
         let mut chart = plane(
             &plot,
             Frame::Figure,
@@ -159,8 +156,8 @@ fn map(ctx: &Context, method: &Method, limits: &Limits) -> Draw<Figure> {
                 font(LABEL),
             ))?;
         }
-        root.present()?;
-    }
+        Ok(())
+    })?;
     Ok(Figure {
         file: format!("stability-{}.svg", file_stem(method)),
         title: format!("Stability map: {name}"),

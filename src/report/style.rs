@@ -73,6 +73,22 @@ pub fn font(size: f64) -> TextStyle<'static> {
     (FONT, size).into_font().color(&BLACK)
 }
 
+/// Draws a figure of `size` pixels on a `background` and returns its SVG.
+pub fn render_svg(
+    size: (u32, u32),
+    background: &RGBColor,
+    draw: impl FnOnce(&Area<'_>) -> Draw,
+) -> Draw<String> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        root.fill(background)?;
+        draw(&root)?;
+        root.present()?;
+    }
+    Ok(svg)
+}
+
 /// Splits a figure into the plot (left) and the legend column (right).
 pub fn with_legend<'a>(root: &Area<'a>) -> (Area<'a>, Area<'a>) {
     let (w, _) = root.dim_in_pixel();
@@ -280,11 +296,8 @@ where
     X::CoordDescType: plotters::coord::ranged1d::ValueFormatter<f64>,
     Y::CoordDescType: plotters::coord::ranged1d::ValueFormatter<f64>,
 {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE)?;
-        let (plot, legend) = with_legend(&root);
+    render_svg(SIZE, &WHITE, |root| {
+        let (plot, legend) = with_legend(root);
         let mut chart = ChartBuilder::on(&plot)
             .caption(spec.title, font(TITLE))
             .margin(15)
@@ -319,9 +332,8 @@ where
         }
         entries.extend(spec.extra_legend.iter().cloned());
         draw_legend(&legend, spec.legend_title, &entries, 60)?;
-        root.present()?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }
 
 /// A chart over a plane of two linear f64 axes.

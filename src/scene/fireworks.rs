@@ -9,43 +9,9 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
+use super::GravityDrag;
 use crate::method::{Integrator, State};
-use crate::model::{Force, StepError, VecN};
-
-/// `a = g − c·v`: gravity and linear air drag.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Drag {
-    /// Gravity.
-    pub g: [f64; 2],
-    /// Drag coefficient per unit mass.
-    pub c: f64,
-}
-
-impl Force<VecN<2>> for Drag {
-    #[inline]
-    fn accel(&self, _x: &VecN<2>, v: &VecN<2>, _t: f64) -> VecN<2> {
-        VecN([self.g[0] - self.c * v.0[0], self.g[1] - self.c * v.0[1]])
-    }
-    #[inline]
-    fn solve_linearised(
-        &self,
-        _x: &VecN<2>,
-        _v: &VecN<2>,
-        _t: f64,
-        _cx: f64,
-        cv: f64,
-        r: &VecN<2>,
-    ) -> Result<VecN<2>, StepError> {
-        let m = 1.0 + cv * self.c;
-        Ok(VecN([r.0[0] / m, r.0[1] / m]))
-    }
-    fn is_linear(&self) -> bool {
-        true
-    }
-    fn is_velocity_free(&self) -> bool {
-        self.c == 0.0
-    }
-}
+use crate::model::{StepError, VecN};
 
 /// SplitMix64: a tiny, well-mixed generator; the same seed gives the same show.
 #[derive(Clone, Debug)]
@@ -169,11 +135,11 @@ pub fn step_particles<M: Integrator>(
     t: f64,
     dt: f64,
 ) -> Result<(), StepError> {
-    let rocket_drag = Drag {
+    let rocket_drag = GravityDrag {
         g: GRAVITY,
         c: 0.1 * drag,
     };
-    let spark_drag = Drag {
+    let spark_drag = GravityDrag {
         g: GRAVITY,
         c: drag,
     };
@@ -244,7 +210,7 @@ impl Fireworks {
     ) {
         let c = if rocket { 0.1 } else { 1.0 } * self.options.drag;
         let dt = self.dt;
-        let s = method.start(&Drag { g: GRAVITY, c }, VecN(x), VecN(v), self.t, dt);
+        let s = method.start(&GravityDrag { g: GRAVITY, c }, VecN(x), VecN(v), self.t, dt);
         self.particles
             .push(s.x.0, s.v.0, life, hue, rocket, self.next_id);
         self.next_id += 1;
@@ -280,7 +246,7 @@ impl Fireworks {
             if p.rocket[i] {
                 let c = 0.1 * self.options.drag;
                 let (_, v) = method.observe(
-                    &Drag { g: GRAVITY, c },
+                    &GravityDrag { g: GRAVITY, c },
                     &State::new(VecN(p.x[i]), VecN(p.v[i]), self.t),
                     dt,
                 );

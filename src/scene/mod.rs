@@ -16,10 +16,10 @@ use serde::Serialize;
 
 pub use builtin::{BuiltinScene, SCENE_NAMES};
 pub use chain::{Chain, ChainForce, step_limit as chain_step_limit};
-pub use fireworks::{Drag, Fireworks, FireworksOptions, Particles, SplitMix64, step_particles};
+pub use fireworks::{Fireworks, FireworksOptions, Particles, SplitMix64, step_particles};
 pub use orbit::{KeplerForce, Orbit};
 pub use oscillator::Oscillator;
-pub use projectile::{Gravity, Projectile};
+pub use projectile::{GravityDrag, Projectile};
 pub use study::{
     Convergence, ROUND_OFF, WorkPoint, convergence, halving, log_slope, steps_to, work_precision,
 };

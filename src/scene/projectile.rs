@@ -3,34 +3,39 @@
 use super::Scene;
 use crate::model::{Force, StepError, VecN};
 
-/// Constant acceleration `a = g`.
+/// Uniform gravity with linear air drag, `a = g − c·v` (`c = 0`: a projectile in vacuum).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Gravity {
-    /// The acceleration.
+pub struct GravityDrag {
+    /// Gravity.
     pub g: [f64; 2],
+    /// Drag coefficient per unit mass.
+    pub c: f64,
 }
 
-impl Force<VecN<2>> for Gravity {
-    fn accel(&self, _x: &VecN<2>, _v: &VecN<2>, _t: f64) -> VecN<2> {
-        VecN(self.g)
+impl Force<VecN<2>> for GravityDrag {
+    #[inline]
+    fn accel(&self, _x: &VecN<2>, v: &VecN<2>, _t: f64) -> VecN<2> {
+        VecN([self.g[0] - self.c * v.0[0], self.g[1] - self.c * v.0[1]])
     }
-    /// The Jacobians vanish: the system is the identity.
+    /// `∂a/∂x = 0`, `∂a/∂v = −c·I`: a division.
+    #[inline]
     fn solve_linearised(
         &self,
         _x: &VecN<2>,
         _v: &VecN<2>,
         _t: f64,
         _cx: f64,
-        _cv: f64,
+        cv: f64,
         r: &VecN<2>,
     ) -> Result<VecN<2>, StepError> {
-        Ok(*r)
+        let m = 1.0 + cv * self.c;
+        Ok(VecN([r.0[0] / m, r.0[1] / m]))
     }
     fn is_linear(&self) -> bool {
         true
     }
     fn is_velocity_free(&self) -> bool {
-        true
+        self.c == 0.0
     }
 }
 
@@ -38,7 +43,7 @@ impl Force<VecN<2>> for Gravity {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Projectile {
     /// Gravity, acting downwards.
-    pub force: Gravity,
+    pub force: GravityDrag,
     /// Launch velocity.
     pub v0: [f64; 2],
 }
@@ -46,7 +51,10 @@ pub struct Projectile {
 impl Default for Projectile {
     fn default() -> Self {
         Projectile {
-            force: Gravity { g: [0.0, -9.81] },
+            force: GravityDrag {
+                g: [0.0, -9.81],
+                c: 0.0,
+            },
             v0: [3.0, 10.0],
         }
     }
@@ -54,8 +62,8 @@ impl Default for Projectile {
 
 impl Scene for Projectile {
     type V = VecN<2>;
-    type F = Gravity;
-    fn force(&self) -> &Gravity {
+    type F = GravityDrag;
+    fn force(&self) -> &GravityDrag {
         &self.force
     }
     fn initial(&self) -> (VecN<2>, VecN<2>) {
