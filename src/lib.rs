@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! steplab: how time integrators for particle motion `x'' = a(x, v, t)` behave.
 //!
 //! Every method is written once, as its step ([`method::Integrator`]). The

@@ -6,26 +6,24 @@ use std::fmt::Write;
 
 use super::{Context, Figure};
 use crate::analysis::{Limit, amplification_matrix, det2, spectrum};
-use crate::method::{Integrator, Method};
-use crate::model::LinearForce;
+use crate::method::Method;
+use crate::scene::{Projectile, run};
 
 fn limit(l: Limit) -> String {
     l.value()
         .map_or_else(|| "unbounded".into(), |v| format!("{v:.6}"))
 }
 
-/// Position error at t = 1 of a projectile (a = −9.81, v₀ = 10) stepped with `dt`.
+/// Position error at t = 1 of the projectile scene stepped with `dt`.
 fn projectile_error(method: &Method, dt: f64) -> f64 {
-    let force = LinearForce::constant(-9.81);
-    let steps = (1.0 / dt).round() as usize;
-    let mut s = method.start(&force, 0.0, 10.0, 0.0, dt);
-    for _ in 0..steps {
-        if method.step(&force, &mut s, dt).is_err() {
-            return f64::NAN;
-        }
-    }
-    let (x, _) = method.observe(&force, &s, dt);
-    (x - (10.0 - 0.5 * 9.81)).abs()
+    run(
+        &Projectile::default(),
+        method,
+        dt,
+        (1.0 / dt).round() as usize,
+    )
+    .final_position_error
+    .unwrap_or(f64::NAN)
 }
 
 /// The constant-acceleration verdict: exact, or the observed order of the position error.
@@ -105,7 +103,7 @@ pub fn index(ctx: &Context, figures: &[Figure]) -> String {
     let _ = writeln!(md, "\n## The notes' three test equations\n");
     let _ = writeln!(
         md,
-        "Constant acceleration: position error of a projectile after t = 1 (order from Δt = 0.1 and 0.05). \
+        "Constant acceleration: position error of the projectile scene after t = 1 (order from Δt = 0.1 and 0.05). \
          Position dependence: the oscillation limit and the algorithmic damping. Velocity dependence: the monotone \
          and stable limits of the decay.\n"
     );

@@ -28,6 +28,7 @@ pub const AXIS: f64 = 22.0;
 pub const TITLE: f64 = 26.0;
 /// Space for tick labels and the axis title below and left of a plot.
 pub const X_LABEL_AREA: u32 = 70;
+/// Space for tick labels and the axis title left of a plot.
 pub const Y_LABEL_AREA: u32 = 95;
 
 /// Ten well-separated colours (Tableau 10) and two more.
@@ -98,10 +99,13 @@ pub fn with_legend<'a>(root: &Area<'a>) -> (Area<'a>, Area<'a>) {
 /// One legend entry.
 #[derive(Clone)]
 pub struct Entry {
+    /// Text.
     pub label: String,
+    /// Colour of the swatch.
     pub colour: RGBColor,
     /// Line (true) or filled box (false).
     pub line: bool,
+    /// A dashed line.
     pub dashed: bool,
 }
 
@@ -259,12 +263,17 @@ pub type Decoration<'a, X, Y> = &'a dyn Fn(
 
 /// A line chart of one curve per method.
 pub struct LineChart<'a> {
+    /// Caption above the plot.
     pub title: &'a str,
+    /// Axis titles.
     pub x_desc: &'a str,
+    /// Axis titles.
     pub y_desc: &'a str,
     /// Curves are cut where they leave `y_clip`.
     pub y_clip: (f64, f64),
+    /// Heading of the legend.
     pub legend_title: &'a str,
+    /// One curve per method.
     pub curves: Vec<Curve>,
     /// Every method of the report (for the colours).
     pub methods: &'a [Method],
@@ -274,7 +283,9 @@ pub struct LineChart<'a> {
 
 /// A method's curve.
 pub struct Curve {
+    /// Whose curve (its colour and dash).
     pub method: Method,
+    /// The points, in x order.
     pub points: Vec<(f64, f64)>,
     /// Legend text, when more than the method's name.
     pub label: Option<String>,
@@ -346,7 +357,9 @@ pub type Plane<'a, 'b> = ChartContext<
 /// Whether a chart fills a figure or one panel of a grid of them.
 #[derive(Clone, Copy)]
 pub enum Frame {
+    /// The whole figure: large caption and label areas.
     Figure,
+    /// One panel of a grid.
     Panel,
 }
 

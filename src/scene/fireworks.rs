@@ -67,13 +67,17 @@ impl Default for FireworksOptions {
 /// Positions and velocities are the method's own variables (staggered for leapfrog).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Particles {
+    /// Positions.
     pub x: Vec<[f64; 2]>,
+    /// Velocities (the method's variable).
     pub v: Vec<[f64; 2]>,
+    /// Time since launch or burst.
     pub age: Vec<f64>,
     /// Age at which the particle dies (rockets: never; they burst at their apex).
     pub life: Vec<f64>,
     /// Hue in turns, `[0, 1)`.
     pub hue: Vec<f64>,
+    /// Rockets (burst at the apex) or sparks (die of age).
     pub rocket: Vec<bool>,
     /// Stable identity, for trails.
     pub id: Vec<u32>,
@@ -166,8 +170,11 @@ pub fn step_particles<M: Integrator>(
 
 /// A fireworks show in progress.
 pub struct Fireworks {
+    /// The show's parameters.
     pub options: FireworksOptions,
+    /// Everything alive.
     pub particles: Particles,
+    /// Time of the show.
     pub t: f64,
     rng: SplitMix64,
     /// Launch times still to come, latest first.

@@ -95,7 +95,9 @@ pub struct Run {
 /// Positions and velocities at the end.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct FinalState {
+    /// Position components.
     pub x: Vec<f64>,
+    /// Velocity components.
     pub v: Vec<f64>,
 }
 

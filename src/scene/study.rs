@@ -74,17 +74,23 @@ pub fn convergence<S: Scene, M: Integrator>(
 /// One run of a work–precision study.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct WorkPoint {
+    /// Method spec name.
     pub method: String,
+    /// Step.
     pub dt: f64,
+    /// Steps to the end time.
     pub steps: usize,
     /// Error against the exact solution at the end.
     pub final_position_error: Option<f64>,
+    /// Largest relative energy error.
     pub max_energy_error: Option<f64>,
     /// Cost, deterministic.
     pub force_evaluations: u64,
+    /// Cost, deterministic: implicit solves.
     pub linear_solves: u64,
     /// Cost, measured: the median wall time of `repeats` runs.
     pub wall_seconds: f64,
+    /// The run diverged (its error is meaningless).
     pub diverged: bool,
 }
 
