@@ -81,11 +81,7 @@ pub fn convergence_svg(
         .filter(|(_, r)| r.order.is_some())
         .map(|(m, r)| Curve {
             method: *m,
-            label: Some(format!(
-                "{} (order {:.2})",
-                m.name(),
-                r.order.unwrap_or(f64::NAN)
-            )),
+            label: Some(format!("{} ({:.2})", m.name(), r.order.unwrap_or(f64::NAN))),
             points: finite_positive(r.points.iter().copied()),
         })
         .collect();

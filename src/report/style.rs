@@ -321,6 +321,10 @@ where
             .bold_line_style(RGBColor(215, 215, 215))
             .x_desc(spec.x_desc)
             .y_desc(spec.y_desc)
+            // At most this many labels: a log axis over less than two decades
+            // would otherwise label every minor tick, over one another.
+            .x_labels(8)
+            .y_labels(10)
             .label_style(font(LABEL))
             .axis_desc_style(font(AXIS))
             .x_label_formatter(&|x| tick(*x))
