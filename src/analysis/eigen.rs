@@ -70,12 +70,7 @@ impl Eig2 {
     /// `ρ = max |λ|`.
     #[inline]
     pub fn spectral_radius(&self) -> f64 {
-        let complex = (self.half_trace * self.half_trace + self.root * self.root).sqrt();
-        let rho = if self.real {
-            self.big.abs().max(self.small.abs())
-        } else {
-            complex
-        };
+        let rho = self.spectral_radius_unscaled();
         // `hypot` costs more than a step: only where the square overflowed.
         if rho.is_finite() || !self.half_trace.is_finite() {
             rho
@@ -84,14 +79,23 @@ impl Eig2 {
         }
     }
 
+    /// `ρ` with `√(re² + im²)` for a complex pair: infinite where the square
+    /// overflows (|λ| > 1e154), and free of branches, so that lanes of a sweep
+    /// vectorise; [`Eig2::spectral_radius`] repairs the overflow.
+    #[inline]
+    pub fn spectral_radius_unscaled(&self) -> f64 {
+        let complex = (self.half_trace * self.half_trace + self.root * self.root).sqrt();
+        let real = self.big.abs().max(self.small.abs());
+        if self.real { real } else { complex }
+    }
+
     /// Every eigenvalue real (`|Im λ| ≤ tol`) and `≥ −tol`.
     #[inline]
     pub fn real_non_negative(&self, tol: f64) -> bool {
-        if self.real {
-            self.big >= -tol && self.small >= -tol
-        } else {
-            self.root <= tol && self.half_trace >= -tol
-        }
+        // `&`, not `&&`: no branches, so that lanes vectorise.
+        let real = (self.big >= -tol) & (self.small >= -tol);
+        let complex = (self.root <= tol) & (self.half_trace >= -tol);
+        if self.real { real } else { complex }
     }
 }
 

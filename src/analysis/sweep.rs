@@ -7,9 +7,9 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::eigen::det2;
+use super::eigen::{Eig2, det2};
 use super::linearise::{Mat2, amplification_matrices, amplification_matrix};
-use super::spectrum::{Class, classify_2x2};
+use super::spectrum::{Class, class_of, classify_2x2};
 use crate::method::{Integrator, Method, MethodVisitor};
 
 /// A closed interval `[lo, hi]` of Ω or δ.
@@ -129,9 +129,32 @@ fn classify_lanes<M: Integrator + ?Sized>(
         }
         return;
     };
-    for (l, p) in out.iter_mut().enumerate() {
+    // Lane by lane with no branches (the same arithmetic as `point_of`), so
+    // that the four points' eigenvalues are computed in SIMD registers too.
+    let mut rho = [0.0; LANES];
+    let mut monotone = [false; LANES];
+    let mut det = [0.0; LANES];
+    for l in 0..LANES {
         let m: Mat2 = [[g[0][0].0[l], g[0][1].0[l]], [g[1][0].0[l], g[1][1].0[l]]];
-        *p = point_of(&m, omega[l], delta[l], tol);
+        let e = Eig2::new(&m);
+        rho[l] = e.spectral_radius_unscaled();
+        monotone[l] = e.real_non_negative(tol);
+        det[l] = det2(&m);
+    }
+    for (l, p) in out.iter_mut().enumerate() {
+        *p = if rho[l].is_finite() {
+            SweepPoint {
+                omega: omega[l],
+                delta: delta[l],
+                class: class_of(rho[l], monotone[l], tol),
+                spectral_radius: rho[l],
+                det: det[l],
+            }
+        } else {
+            // Overflowed squares (|λ| > 1e154) or NaN: the careful path.
+            let m: Mat2 = [[g[0][0].0[l], g[0][1].0[l]], [g[1][0].0[l], g[1][1].0[l]]];
+            point_of(&m, omega[l], delta[l], tol)
+        };
     }
 }
 
