@@ -91,12 +91,7 @@ pub fn convergence_svg(
         .collect();
     let lo = dts.iter().copied().fold(f64::INFINITY, f64::min) / 1.3;
     let hi = dts.iter().copied().fold(0.0, f64::max) * 1.3;
-    let exact: Vec<String> = methods
-        .iter()
-        .zip(results)
-        .filter(|(_, r)| r.order.is_none())
-        .map(|(m, _)| m.name())
-        .collect();
+    let exact = exact_methods(methods, results);
     let title = format!(
         "Convergence on {}: largest position error against Δt",
         scene.name()
@@ -129,13 +124,18 @@ pub fn convergence_svg(
     )
 }
 
-fn exact_list(methods: &[Method], results: &[Convergence]) -> String {
-    let exact: Vec<String> = methods
+/// The methods that are exact (to round-off) on the scene: no order.
+fn exact_methods(methods: &[Method], results: &[Convergence]) -> Vec<String> {
+    methods
         .iter()
         .zip(results)
         .filter(|(_, r)| r.order.is_none())
         .map(|(m, _)| m.name())
-        .collect();
+        .collect()
+}
+
+fn exact_list(methods: &[Method], results: &[Convergence]) -> String {
+    let exact = exact_methods(methods, results);
     if exact.is_empty() {
         "none".into()
     } else {
