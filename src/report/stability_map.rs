@@ -20,6 +20,15 @@ pub fn marker_label(symbol: &str, value: f64) -> String {
     format!("{symbol} = {value:.4}")
 }
 
+/// `Ω < 2`, `every Ω` or `no Ω > 0`, for captions.
+fn below(symbol: &str, l: Limit) -> String {
+    match l {
+        Limit::Unbounded => format!("every {symbol}"),
+        Limit::Finite(0.0) => format!("no {symbol} > 0"),
+        Limit::Finite(v) => format!("{symbol} < {v:.4}"),
+    }
+}
+
 fn limit_text(l: Limit) -> String {
     l.value()
         .map_or_else(|| "unbounded".into(), |v| format!("{v:.4}"))
@@ -163,11 +172,11 @@ fn map(ctx: &Context, method: &Method, limits: &Limits) -> Draw<Figure> {
         title: format!("Stability map: {name}"),
         caption: format!(
             "Red: amplitudes grow; blue: stable but the numerical motion oscillates; green: stable, monotone decay. \
-             {name} is stable on the oscillation axis up to Ω = {} and on the damping axis up to δ = {} (monotone to δ = {}); \
-             above the dashed line the exact motion is overdamped, so blue there is a qualitative error.",
-            limit_text(limits.omega_stable),
-            limit_text(limits.delta_stable),
-            limit_text(limits.delta_monotone)
+             On the axes {name} is stable for {} (oscillation) and {} (damping), monotone for {}; above the dashed \
+             line the exact motion is overdamped, so blue there is a qualitative error.",
+            below("Ω", limits.omega_stable),
+            below("δ", limits.delta_stable),
+            below("δ", limits.delta_monotone)
         ),
         svg,
     })
