@@ -109,8 +109,10 @@ fn methods(a: MethodsArgs, out: &mut impl Write) -> Result<(), Failure> {
 fn eig(a: EigArgs, out: &mut impl Write) -> Result<(), Failure> {
     let s = spectrum(&a.method, a.omega, a.delta).map_err(|e| {
         Failure::input(format!(
-            "{} cannot step at Ω = {}, δ = {}: {e}",
-            a.method, a.omega, a.delta
+            "{} cannot step at Ω = {}, δ = {}: {e} (at Ω beyond 1e154, K = Ω² overflows: give a smaller --omega)",
+            a.method,
+            num(a.omega),
+            num(a.delta)
         ))
     })?;
     let g = s.matrix;
