@@ -198,7 +198,7 @@ pub fn parse_spec(text: &str, file: &str) -> Result<CheckSpec, SpecFileError> {
                 }
             };
             expectations.push(Expectation {
-                method,
+                method: method.clone(),
                 quantity,
                 expected: Expected::Limit(limit),
             });

@@ -20,13 +20,30 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// List the built-in methods: family, explicit/implicit, symplectic, order.
+    /// List the built-in methods: family, state (the size of G), force
+    /// evaluations per step, explicit/implicit, symplectic, order.
+    ///
+    /// Parameterised families take spec strings: newmark:beta=B,gamma=G,
+    /// generalized-alpha:rho=R (R in [0, 1]), hht-alpha:alpha=A and
+    /// wbz-alpha:alpha=A (A in [-1/3, 0]), wilson-theta:theta=T (T ≥ 1).
+    /// Methods from files: rk:FILE.toml (a Butcher tableau) and
+    /// partitioned:FILE.toml (drift and kick coefficients); see examples/methods/.
+    ///
+    /// With a velocity-dependent force the explicit splittings (symplectic
+    /// Euler, velocity and position Verlet, Forest–Ruth, Yoshida) evaluate a
+    /// kick with the velocity at the start of that kick.
     Methods(MethodsArgs),
     /// The amplification matrix G at one point (Ω, δ) and its eigenvalues,
     /// spectral radius, det G, period error and damping ratio.
     Eig(EigArgs),
     /// Stability and monotone limits: omega_stable (a = −Kx), delta_stable and
     /// delta_monotone (a = −Dv), found by bisection to 1e-12 relative.
+    ///
+    /// On a = −Dv (K = 0) one eigenvalue of G is the rigid-body 1: exactly one
+    /// copy is removed (the characteristic polynomial divided by λ − 1) and
+    /// every other eigenvalue decides, spurious and history roots included. A
+    /// spurious root that starts negative makes a method non-monotone for
+    /// every δ > 0: delta_monotone is then 0.
     Limits(LimitsArgs),
     /// Classify an N×N grid of the (Ω, δ) plane: unstable, stable-oscillating, stable-monotone.
     Sweep(SweepArgs),
@@ -35,6 +52,10 @@ pub enum Command {
     /// Which method for a scene with stiffness K, damping D and step Δt? Every
     /// method judged there, recommended first.
     Advise(AdviseArgs),
+    /// A parameterised family across its parameter: ρ∞, omega_stable, and
+    /// period error and damping ratio at one Ω (e.g. `family generalized-alpha
+    /// --rho 0:1`, `family newmark --beta 0:0.5 --gamma 0.5:0.6`).
+    Family(FamilyArgs),
     /// Run a method on a scene (projectile, oscillator, damped, orbit, chain,
     /// fireworks) with the same step code the analysis uses.
     Simulate(SimulateArgs),
@@ -80,13 +101,17 @@ pub struct ToleranceArg {
 
 #[derive(Debug, Args)]
 pub struct MethodsArgs {
+    /// Method spec (repeatable); all built-in methods when omitted.
+    #[arg(long, short, value_name = "M", value_parser = parse_method)]
+    pub method: Vec<Method>,
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
 }
 
 #[derive(Debug, Args)]
 pub struct EigArgs {
-    /// Method spec: a name from `steplab methods`, or newmark:beta=B,gamma=G.
+    /// Method spec: a name from `steplab methods`, a family member such as
+    /// hht-alpha:alpha=-0.1, or a file method rk:FILE.toml / partitioned:FILE.toml.
     #[arg(long, short, value_name = "M", value_parser = parse_method)]
     pub method: Method,
     /// Ω = Δt·√K, ≥ 0.
@@ -184,6 +209,48 @@ pub struct ReportArgs {
     pub resolution: u32,
     #[command(flatten)]
     pub tolerance: ToleranceArg,
+}
+
+/// The families `steplab family` sweeps.
+pub const FAMILIES: [&str; 5] = [
+    "generalized-alpha",
+    "hht-alpha",
+    "wbz-alpha",
+    "wilson-theta",
+    "newmark",
+];
+
+#[derive(Debug, Args)]
+pub struct FamilyArgs {
+    /// generalized-alpha, hht-alpha, wbz-alpha, wilson-theta or newmark.
+    #[arg(value_name = "FAMILY", value_parser = clap::builder::PossibleValuesParser::new(FAMILIES))]
+    pub family: String,
+    /// generalized-alpha: range of ρ∞ (default 0:1).
+    #[arg(long, value_name = "A:B", value_parser = parse_signed_range, allow_hyphen_values = true)]
+    pub rho: Option<(f64, f64)>,
+    /// hht-alpha, wbz-alpha: range of α (default -1/3:0; fractions allowed).
+    #[arg(long, value_name = "A:B", value_parser = parse_signed_range, allow_hyphen_values = true)]
+    pub alpha: Option<(f64, f64)>,
+    /// wilson-theta: range of θ (default 1:2).
+    #[arg(long, value_name = "A:B", value_parser = parse_signed_range, allow_hyphen_values = true)]
+    pub theta: Option<(f64, f64)>,
+    /// newmark: range of β (default 0:1/2).
+    #[arg(long, value_name = "A:B", value_parser = parse_signed_range, allow_hyphen_values = true)]
+    pub beta: Option<(f64, f64)>,
+    /// newmark: range of γ (default 1/2:1/2; a range gives a β × γ grid).
+    #[arg(long, value_name = "A:B", value_parser = parse_signed_range, allow_hyphen_values = true)]
+    pub gamma: Option<(f64, f64)>,
+    /// Values per parameter range (2 to 1001).
+    #[arg(long, short, value_name = "N", default_value_t = 11, value_parser = clap::value_parser!(u32).range(2..=1001))]
+    pub points: u32,
+    /// Ω = Δt·√K at which period error and damping ratio are given.
+    #[arg(long, value_name = "W", default_value_t = 0.5, value_parser = positive_finite, allow_negative_numbers = true)]
+    pub omega: f64,
+    /// Also draw ρ∞, omega_stable, period error and damping ratio against the parameter as an SVG here.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
 }
 
 /// A scene and its parameters.
@@ -288,6 +355,23 @@ fn parse_range(text: &str) -> Result<(f64, f64), String> {
         .split_once(':')
         .ok_or_else(|| format!("'{text}' is not a range: write A:B, e.g. 0:4"))?;
     let (a, b) = (non_negative_finite(a)?, non_negative_finite(b)?);
+    if a > b {
+        return Err(format!(
+            "range {text} is reversed: write the smaller end first"
+        ));
+    }
+    Ok((a, b))
+}
+
+/// `A:B` with `A ≤ B`, each a number or a fraction (negative allowed).
+fn parse_signed_range(text: &str) -> Result<(f64, f64), String> {
+    let (a, b) = text
+        .split_once(':')
+        .ok_or_else(|| format!("'{text}' is not a range: write A:B, e.g. -1/3:0"))?;
+    let value = |t: &str| {
+        steplab::method::parse_value("the range's end", t).map_err(|e| e.to_string())
+    };
+    let (a, b) = (value(a)?, value(b)?);
     if a > b {
         return Err(format!(
             "range {text} is reversed: write the smaller end first"

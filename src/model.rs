@@ -7,6 +7,8 @@
 
 use std::fmt;
 
+use faer::Mat;
+
 /// A position or velocity: the minimum of linear algebra a step needs.
 ///
 /// Implemented for `f64` (one degree of freedom: the test equations the
@@ -32,6 +34,11 @@ pub trait Vector: Clone + Send + Sync + fmt::Debug {
             out.axpy(*c, t);
         }
         out
+    }
+    /// `c·self`.
+    #[inline]
+    fn scaled(&self, c: f64) -> Self {
+        self.zeros_like().plus(&[(c, self)])
     }
     /// True when every component is finite.
     fn is_finite(&self) -> bool {
@@ -173,6 +180,12 @@ impl<const L: usize> Force<VecN<L>> for LaneSprings<L> {
         }
         Ok(VecN(std::array::from_fn(|l| r.0[l] / m[l])))
     }
+    fn jacobians(&self, _x: &VecN<L>, _v: &VecN<L>, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+        Some((
+            Mat::from_fn(L, L, |i, j| if i == j { -self.k[i] } else { 0.0 }),
+            Mat::from_fn(L, L, |i, j| if i == j { -self.d[i] } else { 0.0 }),
+        ))
+    }
     fn is_linear(&self) -> bool {
         true
     }
@@ -191,6 +204,9 @@ pub enum StepError {
         /// Iterations taken.
         iterations: usize,
     },
+    /// The force gives no Jacobian matrices ([`Force::jacobians`]), which a
+    /// fully implicit stage system needs.
+    NoJacobian,
 }
 
 impl fmt::Display for StepError {
@@ -203,6 +219,10 @@ impl fmt::Display for StepError {
                     "Newton's method did not converge in {iterations} iterations"
                 )
             }
+            StepError::NoJacobian => write!(
+                f,
+                "the force model gives no Jacobian matrices, which a fully implicit tableau needs"
+            ),
         }
     }
 }
@@ -228,6 +248,14 @@ pub trait Force<V> {
         cv: f64,
         r: &V,
     ) -> Result<V, StepError>;
+
+    /// `∂a/∂x` and `∂a/∂v` at `(x, v, t)` as dense `n × n` matrices: what a
+    /// fully implicit Runge–Kutta method needs to couple its stages. `None`
+    /// (the default) makes such methods refuse the force.
+    fn jacobians(&self, x: &V, v: &V, t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+        let _ = (x, v, t);
+        None
+    }
 
     /// True when `a` is affine in `(x, v)`: one Newton iteration is then exact.
     fn is_linear(&self) -> bool {
@@ -286,6 +314,9 @@ impl Force<f64> for LinearForce {
         }
         Ok(r / m)
     }
+    fn jacobians(&self, _x: &f64, _v: &f64, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+        Some((Mat::from_fn(1, 1, |_, _| -self.k), Mat::from_fn(1, 1, |_, _| -self.d)))
+    }
     fn is_linear(&self) -> bool {
         true
     }
@@ -319,6 +350,11 @@ impl Force<DVector> for LinearForce {
             out.0[i] = self.solve_linearised(&x.0[i], &v.0[i], t, cx, cv, ri)?;
         }
         Ok(out)
+    }
+    fn jacobians(&self, x: &DVector, _v: &DVector, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+        let n = x.0.len();
+        let diagonal = |c: f64| Mat::from_fn(n, n, |i, j| if i == j { -c } else { 0.0 });
+        Some((diagonal(self.k), diagonal(self.d)))
     }
     fn is_linear(&self) -> bool {
         true
@@ -373,6 +409,12 @@ impl<V, F: Force<V>> Force<V> for Counted<'_, F> {
     ) -> Result<V, StepError> {
         self.solves.set(self.solves.get() + 1);
         self.inner.solve_linearised(x, v, t, cx, cv, r)
+    }
+    /// Counted as a linear solve: a fully implicit step factors its Newton
+    /// matrix once per Jacobian.
+    fn jacobians(&self, x: &V, v: &V, t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+        self.solves.set(self.solves.get() + 1);
+        self.inner.jacobians(x, v, t)
     }
     fn is_linear(&self) -> bool {
         self.inner.is_linear()

@@ -8,14 +8,14 @@ use steplab::Limit;
 
 /// A table: a header row and data rows of the same width.
 pub struct Table {
-    pub headers: Vec<&'static str>,
+    pub headers: Vec<String>,
     pub rows: Vec<Vec<String>>,
 }
 
 impl Table {
-    pub fn new(headers: Vec<&'static str>) -> Self {
+    pub fn new<S: Into<String>>(headers: Vec<S>) -> Self {
         Table {
-            headers,
+            headers: headers.into_iter().map(Into::into).collect(),
             rows: Vec::new(),
         }
     }
@@ -46,7 +46,7 @@ impl Table {
             }
             s.trim_end().to_string()
         };
-        writeln!(out, "{}", line(self.headers.clone()))?;
+        writeln!(out, "{}", line(self.headers.iter().map(String::as_str).collect()))?;
         for r in &self.rows {
             writeln!(out, "{}", line(r.iter().map(String::as_str).collect()))?;
         }

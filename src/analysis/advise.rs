@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-use super::exact::{exact_oscillates, step_error};
+use super::exact::{exact_oscillates, one_step_map, step_error};
 use super::spectrum::{Class, spectrum};
 use crate::method::{Integrator, Method, Solve, State};
 use crate::model::{Counted, LinearForce};
@@ -93,7 +93,8 @@ pub fn advise(methods: &[Method], omega: f64, delta: f64, tol: f64) -> Advice {
                     && (class == Class::StableOscillating) == oscillates,
                 period_error: s.period_error,
                 damping_ratio: s.damping_ratio,
-                step_error: step_error(&s.matrix, omega, delta),
+                step_error: one_step_map(m, omega, delta)
+                    .map_or(f64::INFINITY, |p| step_error(&p, omega, delta)),
                 ..base
             }
         })

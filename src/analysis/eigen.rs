@@ -1,10 +1,23 @@
 //! Eigenvalues of amplification matrices: closed form for 2×2 (a few
-//! nanoseconds, what sweeps need), faer's dense eigensolver beyond.
+//! nanoseconds, what sweeps need), faer's dense eigensolver beyond, with the
+//! two rules that keep larger states honest:
+//!
+//! - **Clusters.** A perturbation ε of a matrix moves a `k`-fold defective
+//!   eigenvalue by `ε^{1/k}` (a triple root by 6e-6 at ε = 2e-16), but the
+//!   mean of the cluster only by `O(ε)`. Eigenvalues closer than
+//!   [`CLUSTER_FACTOR`]`·ε^{1/k}·max(1, max|g_ij|)` to each other (`k` the size of the
+//!   group they would form) are reported as their mean: where the roots of
+//!   generalized-α meet at `−ρ∞` as Ω → ∞, ρ comes out as ρ∞, not ρ∞ ± 1e-5.
+//! - **The rigid-body root.** At K = 0 one eigenvalue is exactly 1 (nothing
+//!   pulls `x` back). [`deflated_eigenvalues`] divides the characteristic
+//!   polynomial by `(λ − 1)` once and returns the roots of the quotient, so a
+//!   root near 1 (the velocity's decay `1 − δ` at small δ) is not spoiled by
+//!   its coalescence with the rigid one.
 
 use faer::Mat;
 use num_complex::Complex64;
 
-use super::linearise::Mat2;
+use super::linearise::{Amplification, Mat2};
 
 /// `det m = m₀₀·m₁₁ − m₀₁·m₁₀`.
 #[inline]
@@ -123,4 +136,195 @@ pub fn spectral_radius(eigenvalues: &[Complex64]) -> f64 {
 fn modulus(l: &Complex64) -> f64 {
     let sq = l.norm_sqr();
     if sq.is_finite() { sq.sqrt() } else { l.norm() }
+}
+
+/// Eigenvalues closer than `CLUSTER_FACTOR·ε^{1/k}·scale` form a cluster (see the module docs).
+pub const CLUSTER_FACTOR: f64 = 16.0;
+
+/// Replaces each cluster of eigenvalues by its mean (see the module docs);
+/// `scale` is `max(1, max|g_ij|)`. Largest clusters first: for `k` from `n`
+/// down to 2, any `k` or more not yet merged that lie within
+/// `CLUSTER_FACTOR·ε^{1/k}·scale` of one of them form a cluster.
+pub fn merge_clusters(eigenvalues: &mut [Complex64], scale: f64) {
+    let n = eigenvalues.len();
+    let mut merged = vec![false; n];
+    for k in (2..=n).rev() {
+        let radius = CLUSTER_FACTOR * f64::EPSILON.powf(1.0 / k as f64) * scale;
+        for i in 0..n {
+            if merged[i] {
+                continue;
+            }
+            let members: Vec<usize> = (0..n)
+                .filter(|&j| !merged[j] && (eigenvalues[j] - eigenvalues[i]).norm() <= radius)
+                .collect();
+            if members.len() >= k {
+                let mean = members.iter().map(|&j| eigenvalues[j]).sum::<Complex64>()
+                    / members.len() as f64;
+                for &j in &members {
+                    eigenvalues[j] = mean;
+                    merged[j] = true;
+                }
+            }
+        }
+    }
+}
+
+/// The eigenvalues of `G`: [`Eig2`] for 2×2; faer with clusters merged beyond,
+/// ordered by decreasing modulus (then by imaginary part, positive first).
+pub fn eigenvalues_of(g: &Amplification) -> Vec<Complex64> {
+    if let Some(m) = g.mat2() {
+        return Eig2::new(&m).eigenvalues().to_vec();
+    }
+    let mut eig = match eigenvalues(&balanced(g)) {
+        Ok(e) => e,
+        Err(_) => vec![Complex64::new(f64::NAN, 0.0); g.size()],
+    };
+    merge_clusters(&mut eig, g.max_abs().max(1.0));
+    sort_eigenvalues(&mut eig);
+    eig
+}
+
+/// `D⁻¹·G·D` with `D` diagonal in powers of two (Parlett–Reinsch balancing, as
+/// LAPACK's `gebal`): the same eigenvalues exactly, rows and columns of equal
+/// norm. Without it the mixed units of `(x, v, a)` (entries from Δt to Ω²)
+/// make `G` far from normal and cost its eigenvalues digits: ρ = 1 + 6e-13
+/// instead of 1 for generalized-α with ρ∞ = 1 at Ω = 40.
+pub fn balanced(g: &Amplification) -> Mat<f64> {
+    let n = g.size();
+    let mut m = g.to_faer();
+    for _ in 0..100 {
+        let mut changed = false;
+        for i in 0..n {
+            let c: f64 = (0..n).filter(|&k| k != i).map(|k| m[(k, i)].abs()).sum();
+            let r: f64 = (0..n).filter(|&k| k != i).map(|k| m[(i, k)].abs()).sum();
+            if c == 0.0 || r == 0.0 || !(c.is_finite() && r.is_finite()) {
+                continue;
+            }
+            let mut f = 1.0;
+            let (mut c2, mut r2) = (c, r);
+            while c2 < r2 / 2.0 {
+                c2 *= 2.0;
+                r2 /= 2.0;
+                f *= 2.0;
+            }
+            while c2 >= r2 * 2.0 {
+                c2 /= 2.0;
+                r2 *= 2.0;
+                f /= 2.0;
+            }
+            if (c2 + r2) < 0.95 * (c + r) {
+                changed = true;
+                for k in 0..n {
+                    m[(i, k)] /= f;
+                    m[(k, i)] *= f;
+                }
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    m
+}
+
+/// Decreasing modulus, then positive imaginary part first: a fixed order for output.
+pub fn sort_eigenvalues(eig: &mut [Complex64]) {
+    eig.sort_by(|a, b| {
+        modulus(b)
+            .total_cmp(&modulus(a))
+            .then(b.im.total_cmp(&a.im))
+            .then(b.re.total_cmp(&a.re))
+    });
+}
+
+/// The coefficients `c₀ … c_{m−1}` of `det(λI − G) = λ^m + c_{m−1}λ^{m−1} + … + c₀`
+/// (Faddeev–LeVerrier: `M_k = G·M_{k−1} + c_{m−k+1}·I`, `c_{m−k} = −tr(G·M_k)/k`).
+pub fn characteristic_polynomial(g: &Amplification) -> Vec<f64> {
+    let m = g.size();
+    let mut c = vec![0.0; m + 1];
+    c[m] = 1.0;
+    let mut prev = vec![vec![0.0; m]; m];
+    for k in 1..=m {
+        // M_k = G·M_{k−1} + c_{m−k+1}·I
+        let mut mk = vec![vec![0.0; m]; m];
+        for i in 0..m {
+            for j in 0..m {
+                mk[i][j] = (0..m).map(|l| g[i][l] * prev[l][j]).sum::<f64>();
+            }
+            mk[i][i] += c[m - k + 1];
+        }
+        let trace: f64 = (0..m).map(|i| (0..m).map(|l| g[i][l] * mk[l][i]).sum::<f64>()).sum();
+        c[m - k] = -trace / k as f64;
+        prev = mk;
+    }
+    c.truncate(m);
+    c
+}
+
+/// The roots of the monic `λ^n + c_{n−1}λ^{n−1} + … + c₀` (`c` low order first):
+/// closed form for degree 1 and 2 (no cancellation), faer on the companion matrix beyond.
+pub fn polynomial_roots(c: &[f64]) -> Vec<Complex64> {
+    match c.len() {
+        0 => vec![],
+        1 => vec![Complex64::new(-c[0], 0.0)],
+        2 => Eig2::new(&[[-c[1], -c[0]], [1.0, 0.0]]).eigenvalues().to_vec(),
+        n => {
+            let companion = Mat::<f64>::from_fn(n, n, |i, j| {
+                if i == 0 {
+                    -c[n - 1 - j]
+                } else if i == j + 1 {
+                    1.0
+                } else {
+                    0.0
+                }
+            });
+            let mut roots = eigenvalues(&companion).unwrap_or_else(|_| vec![Complex64::new(f64::NAN, 0.0); n]);
+            let scale = c.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+            merge_clusters(&mut roots, scale);
+            roots
+        }
+    }
+}
+
+/// The eigenvalues of `G` at K = 0 with one copy of the rigid-body root 1
+/// removed: the roots of `det(λI − G)/(λ − 1)` (synthetic division, the
+/// remainder, zero in exact arithmetic, dropped). For 2×2 the remaining root
+/// is `tr G − 1`.
+pub fn deflated_eigenvalues(g: &Amplification) -> Vec<Complex64> {
+    deflated_roots(g).into_iter().map(|(l, _)| l).collect()
+}
+
+/// [`deflated_eigenvalues`], each with a bound on its round-off: first-order
+/// perturbation of a polynomial root, `|δλ| ≤ δp/|q′(λ)|` with
+/// `δp = m·ε·s^m·Σ_k|λ|^k`, `s = max(1, max|g_ij|)` the size of the terms the
+/// coefficients are summed from. A root that is 0 in exact arithmetic (a
+/// redundant carried acceleration) computes as ±ε/gap; this bound says so.
+pub fn deflated_roots(g: &Amplification) -> Vec<(Complex64, f64)> {
+    let p = characteristic_polynomial(g);
+    let m = p.len();
+    // p(λ) = λ^m + Σ p_k λ^k = (λ − 1)·q(λ): q_{m−1} = 1, q_{k−1} = p_k + q_k.
+    let mut q = vec![0.0; m];
+    let mut carry = 1.0;
+    for k in (1..m).rev() {
+        carry = p[k] + carry;
+        q[k - 1] = carry;
+    }
+    let q = &q[..m - 1];
+    let mut roots = polynomial_roots(q);
+    sort_eigenvalues(&mut roots);
+    let size = g.max_abs().max(1.0).powi(m as i32) * m as f64 * f64::EPSILON;
+    roots
+        .iter()
+        .enumerate()
+        .map(|(i, &l)| {
+            let powers: f64 = (0..m).map(|k| l.norm().powi(k as i32)).sum();
+            let derivative: f64 = roots
+                .iter()
+                .enumerate()
+                .filter(|(j, _)| *j != i)
+                .map(|(_, r)| (l - r).norm())
+                .product();
+            (l, size * powers / derivative.max(f64::MIN_POSITIVE))
+        })
+        .collect()
 }

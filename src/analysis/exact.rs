@@ -1,6 +1,8 @@
 //! The exact solution of the linear test equation, for comparison.
 
-use super::linearise::Mat2;
+use super::linearise::{Mat2, amplification_matrix};
+use crate::method::Integrator;
+use crate::model::{LinearForce, StepError};
 
 /// The exact one-step propagator `e^{A·Δt}` of `x'' = −K·x − D·v` in terms of
 /// `Ω = Δt·√K` and `δ = Δt·D`: with `M = [[0, 1], [−Ω², −δ]]`, `s = −δ/2` and
@@ -56,4 +58,30 @@ pub fn step_error(g: &Mat2, omega: f64, delta: f64) -> f64 {
         }
     }
     err
+}
+
+/// The map `(x₀, v₀) ↦ (x₁, v₁)` of one step from consistent start data, in
+/// `(x, v)`: `G` itself for a method on `(x, v)`; for a larger state, the
+/// method's start (which fills the carried acceleration or history from
+/// `(x₀, v₀)`), one step, and the read-back of `(x, v)`, with Δt = 1 on
+/// `a = −Ω²x − δv`. What [`step_error`] compares with `e^{AΔt}`.
+pub fn one_step_map<M: Integrator + ?Sized>(
+    method: &M,
+    omega: f64,
+    delta: f64,
+) -> Result<Mat2, StepError> {
+    let g = amplification_matrix(method, omega, delta)?;
+    if let Some(m) = g.mat2() {
+        return Ok(m);
+    }
+    let force = LinearForce::spring(omega * omega, delta);
+    let mut p = [[0.0; 2]; 2];
+    for (j, (x0, v0)) in [(1.0, 0.0), (0.0, 1.0)].into_iter().enumerate() {
+        let mut state = method.start(&force, x0, v0, 0.0, 1.0);
+        method.step(&force, &mut state, 1.0)?;
+        let (x, v) = method.observe(&force, &state, 1.0);
+        p[0][j] = x;
+        p[1][j] = v;
+    }
+    Ok(p)
 }

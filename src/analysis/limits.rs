@@ -19,8 +19,8 @@
 
 use serde::{Serialize, Serializer};
 
-use super::eigen::Eig2;
 use super::linearise::amplification_matrix;
+use super::spectrum::{Class, classify_matrix};
 use crate::method::Integrator;
 
 /// Default tolerance on `ρ ≤ 1 + tol` (and on realness and sign of eigenvalues).
@@ -103,7 +103,8 @@ pub struct Limits {
     pub omega_stable: Limit,
     /// Largest `δ = Δt·D` with `ρ(G(0, δ′)) ≤ 1` for all `0 < δ′ ≤ δ`.
     pub delta_stable: Limit,
-    /// Largest `δ` with every eigenvalue of `G(0, δ′)` real in `[0, 1]` for all `δ′ ≤ δ`.
+    /// Largest `δ` with every eigenvalue of `G(0, δ′)` but the rigid-body 1 real
+    /// in `[0, 1]` for all `δ′ ≤ δ` (0 when a spurious root starts negative).
     pub delta_monotone: Limit,
 }
 
@@ -155,20 +156,22 @@ pub fn limit_of(holds: impl Fn(f64, f64) -> bool, options: &LimitOptions) -> Lim
     if moved { Limit::Finite(0.0) } else { strict }
 }
 
-/// `ρ(G(Ω, δ)) ≤ 1 + tol`; a failed step counts as unstable.
+/// `ρ(G(Ω, δ)) ≤ 1 + tol`; a failed step counts as unstable. At Ω = 0 one
+/// copy of the rigid-body root 1 is left out and every other root decides
+/// (see [`crate::analysis::deciding_eigenvalues`]).
 #[inline]
 pub fn is_stable<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64, tol: f64) -> bool {
     amplification_matrix(method, omega, delta)
-        .is_ok_and(|g| Eig2::new(&g).spectral_radius() <= 1.0 + tol)
+        .is_ok_and(|g| classify_matrix(&g, omega, tol).0 != Class::Unstable)
 }
 
-/// Every eigenvalue of `G(Ω, δ)` real (`|Im λ| ≤ tol`) and in `[−tol, 1 + tol]`.
+/// Every deciding eigenvalue of `G(Ω, δ)` real (`|Im λ| ≤ tol`) and in
+/// `[−tol, 1 + tol]`: spurious and history roots included, the rigid-body
+/// root at Ω = 0 left out once.
 #[inline]
 pub fn is_monotone<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64, tol: f64) -> bool {
-    amplification_matrix(method, omega, delta).is_ok_and(|g| {
-        let e = Eig2::new(&g);
-        e.real_non_negative(tol) && e.spectral_radius() <= 1.0 + tol
-    })
+    amplification_matrix(method, omega, delta)
+        .is_ok_and(|g| classify_matrix(&g, omega, tol).0 == Class::StableMonotone)
 }
 
 /// The oscillation limit: largest `Ω` stable on `a = −Kx` (δ = 0).

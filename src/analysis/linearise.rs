@@ -1,45 +1,150 @@
 //! The amplification matrix `G` of one step, obtained by stepping basis vectors.
 //!
-//! On `a = −K·x − D·v` a step is linear, `q₊ = G·q` with `q = (x, v)`. Column
-//! `j` of `G` is the step applied to the basis vector `e_j`; no separate
-//! formula for `G` exists anywhere.
+//! On `a = −K·x − D·v` a step is linear, `q₊ = G·q`, where `q` is the method's
+//! whole state ([`Integrator::layout`]): `(x, v)` for one-step methods,
+//! `(x, v, a)` for the α family, `(x, v, x₋, v₋)` for BDF2. Column `j` of `G`
+//! is the step applied to the basis vector `e_j`; no separate formula for `G`
+//! exists anywhere.
+
+use std::ops::Index;
 
 use faer::Mat;
 
-use crate::method::{Integrator, State};
+use crate::method::{Integrator, MAX_CARRIED, State};
 use crate::model::{Force, LaneSprings, LinearForce, StepError, VecN, Vector};
 
 /// A 2×2 matrix, row-major: `m[i][j]`.
 pub type Mat2 = [[f64; 2]; 2];
 
+/// The largest state on one degree of freedom: `(x, v)` and what a method carries.
+pub const MAX_STATE: usize = 2 + MAX_CARRIED;
+
+/// `G` on one degree of freedom: `size × size` (2 to [`MAX_STATE`]), row-major,
+/// `g[i][j]`; rows and columns follow the method's [`Integrator::layout`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Amplification {
+    size: usize,
+    entries: [[f64; MAX_STATE]; MAX_STATE],
+}
+
+impl Index<usize> for Amplification {
+    type Output = [f64];
+    /// Row `i` (of length [`Amplification::size`]).
+    fn index(&self, i: usize) -> &[f64] {
+        &self.entries[i][..self.size]
+    }
+}
+
+impl Amplification {
+    /// A matrix from its rows.
+    pub fn from_rows(rows: &[&[f64]]) -> Self {
+        let size = rows.len();
+        assert!((1..=MAX_STATE).contains(&size), "G is 1×1 to 4×4");
+        let mut entries = [[0.0; MAX_STATE]; MAX_STATE];
+        for (i, row) in rows.iter().enumerate() {
+            assert_eq!(row.len(), size, "G must be square");
+            entries[i][..size].copy_from_slice(row);
+        }
+        Amplification { size, entries }
+    }
+
+    /// `m`, the size of the state.
+    pub fn size(&self) -> usize {
+        self.size
+    }
+
+    /// The 2×2 matrix of a method on `(x, v)`; `None` for larger states.
+    pub fn mat2(&self) -> Option<Mat2> {
+        (self.size == 2).then(|| {
+            [
+                [self.entries[0][0], self.entries[0][1]],
+                [self.entries[1][0], self.entries[1][1]],
+            ]
+        })
+    }
+
+    /// As a faer matrix.
+    pub fn to_faer(&self) -> Mat<f64> {
+        Mat::from_fn(self.size, self.size, |i, j| self.entries[i][j])
+    }
+
+    /// The rows, as nested vectors (JSON).
+    pub fn rows(&self) -> Vec<Vec<f64>> {
+        (0..self.size).map(|i| self[i].to_vec()).collect()
+    }
+
+    /// Largest `|g_ij|`: the scale of `G`'s round-off.
+    pub fn max_abs(&self) -> f64 {
+        (0..self.size)
+            .flat_map(|i| self[i].iter())
+            .fold(0.0, |m, g| m.max(g.abs()))
+    }
+
+    /// `det G`: the factor by which a step scales volume in the method's state
+    /// (phase-space area for `(x, v)`). Closed form for 2×2, Laplace expansion beyond.
+    pub fn det(&self) -> f64 {
+        fn det_of(m: &[[f64; MAX_STATE]; MAX_STATE], rows: &[usize], cols: &[usize]) -> f64 {
+            match rows.len() {
+                1 => m[rows[0]][cols[0]],
+                2 => m[rows[0]][cols[0]] * m[rows[1]][cols[1]] - m[rows[0]][cols[1]] * m[rows[1]][cols[0]],
+                _ => {
+                    let (sub_rows, mut total) = (&rows[1..], 0.0);
+                    for (k, &c) in cols.iter().enumerate() {
+                        let sub_cols: Vec<usize> = cols.iter().copied().filter(|&x| x != c).collect();
+                        let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+                        total += sign * m[rows[0]][c] * det_of(m, sub_rows, &sub_cols);
+                    }
+                    total
+                }
+            }
+        }
+        let idx: Vec<usize> = (0..self.size).collect();
+        det_of(&self.entries, &idx, &idx)
+    }
+
+    /// `max_ij |G_ij − H_ij|`.
+    pub fn max_difference(&self, other: &Amplification) -> f64 {
+        assert_eq!(self.size, other.size);
+        (0..self.size)
+            .flat_map(|i| (0..self.size).map(move |j| (i, j)))
+            .fold(0.0, |m, (i, j)| m.max((self[i][j] - other[i][j]).abs()))
+    }
+}
+
 /// `G(Ω, δ)` for one degree of freedom: one step with Δt = 1 on
-/// `a = −Ω²·x − δ·v` (so `Ω = Δt·√K`, `δ = Δt·D`), on the method's own
-/// variables `(x, v)`.
+/// `a = −Ω²·x − δ·v` (so `Ω = Δt·√K`, `δ = Δt·D`), on the method's own state.
 #[inline]
 pub fn amplification_matrix<M: Integrator + ?Sized>(
     method: &M,
     omega: f64,
     delta: f64,
-) -> Result<Mat2, StepError> {
+) -> Result<Amplification, StepError> {
     let force = LinearForce::spring(omega * omega, delta);
-    let mut g = [[0.0; 2]; 2];
-    for (j, (x, v)) in [(1.0, 0.0), (0.0, 1.0)].into_iter().enumerate() {
-        let mut state = State::new(x, v, 0.0);
+    let layout = method.layout();
+    let mut g = Amplification {
+        size: layout.len(),
+        entries: [[0.0; MAX_STATE]; MAX_STATE],
+    };
+    for (j, probe) in layout.iter().enumerate() {
+        let mut state = State::new(0.0, 0.0, 0.0);
+        *state.slot_mut(probe.slot) = 1.0;
         method.step(&force, &mut state, 1.0)?;
-        g[0][j] = state.x;
-        g[1][j] = state.v;
+        for (i, row) in layout.iter().enumerate() {
+            g.entries[i][j] = *state.slot(row.slot);
+        }
     }
     Ok(g)
 }
 
-/// `G(Ω_l, δ_l)` for `L` points at once: the same step code on [`VecN`];
-/// `g[i][j].0[l]` is entry `(i, j)` of point `l`'s matrix.
+/// `G(Ω_l, δ_l)` for `L` points at once, for a method on `(x, v)`: the same
+/// step code on [`VecN`]; `g[i][j].0[l]` is entry `(i, j)` of point `l`'s matrix.
 #[inline]
 pub fn amplification_matrices<M: Integrator + ?Sized, const L: usize>(
     method: &M,
     omega: &[f64; L],
     delta: &[f64; L],
 ) -> Result<[[VecN<L>; 2]; 2], StepError> {
+    debug_assert_eq!(method.layout().len(), 2, "lanes are for methods on (x, v)");
     let force = LaneSprings {
         k: std::array::from_fn(|l| omega[l] * omega[l]),
         d: *delta,
@@ -55,9 +160,10 @@ pub fn amplification_matrices<M: Integrator + ?Sized, const L: usize>(
     Ok(g)
 }
 
-/// `G` for any linear force on any dimension: the `2n × 2n` matrix of one step
-/// of length `dt` on the state `(x, v)` (positions first), where `n` is the
-/// dimension of `zero` (the zero vector of the problem).
+/// `G` for any linear force on any dimension: the `mn × mn` matrix of one
+/// step of length `dt` on the method's state (component by component of its
+/// layout, each `n` long: positions first, then velocities, then what it
+/// carries), where `n` is the dimension of `zero` (the zero vector of the problem).
 ///
 /// The force must be linear (homogeneous) for `G` to mean anything.
 pub fn amplification_matrix_n<M, V, F>(
@@ -72,19 +178,20 @@ where
     F: Force<V>,
 {
     let n = zero.dim();
-    let mut g = Mat::<f64>::zeros(2 * n, 2 * n);
-    for j in 0..2 * n {
-        let (mut x, mut v) = (zero.clone(), zero.clone());
-        if j < n {
-            x.set_component(j, 1.0);
-        } else {
-            v.set_component(j - n, 1.0);
-        }
-        let mut state = State::new(x, v, 0.0);
-        method.step(force, &mut state, dt)?;
-        for i in 0..n {
-            g[(i, j)] = state.x.component(i);
-            g[(n + i, j)] = state.v.component(i);
+    let layout = method.layout();
+    let size = layout.len() * n;
+    let mut g = Mat::<f64>::zeros(size, size);
+    for (pj, probe) in layout.iter().enumerate() {
+        for c in 0..n {
+            let mut state = State::new(zero.clone(), zero.clone(), 0.0);
+            state.slot_mut(probe.slot).set_component(c, 1.0);
+            method.step(force, &mut state, dt)?;
+            for (pi, row) in layout.iter().enumerate() {
+                let out = state.slot(row.slot);
+                for i in 0..n {
+                    g[(pi * n + i, pj * n + c)] = out.component(i);
+                }
+            }
         }
     }
     Ok(g)

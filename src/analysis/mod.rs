@@ -14,18 +14,26 @@ mod spectrum;
 mod sweep;
 
 pub use advise::{Advice, Verdict, advise, cost_per_step};
-pub use eigen::{Eig2, det2, eigenvalues, eigenvalues_2x2, spectral_radius};
-pub use exact::{exact_oscillates, exact_propagator, step_error};
+pub use eigen::{
+    CLUSTER_FACTOR, Eig2, characteristic_polynomial, deflated_eigenvalues, det2, eigenvalues,
+    eigenvalues_2x2, eigenvalues_of, merge_clusters, polynomial_roots, spectral_radius,
+};
+pub use exact::{exact_oscillates, exact_propagator, one_step_map, step_error};
 pub use invariant::{energy_error_bounds, invariant_quadratic};
 pub use limits::{
     ARTEFACT_SHIFT, ARTEFACT_TOLERANCE_FACTOR, BISECTION_RELATIVE, DEFAULT_MAX, DEFAULT_TOLERANCE,
     LADDER_RATIO, LADDER_START, Limit, LimitOptions, Limits, delta_monotone, delta_stable,
     is_monotone, is_stable, limit_of, limits, omega_stable,
 };
-pub use linearise::{Mat2, amplification_matrices, amplification_matrix, amplification_matrix_n};
+pub use linearise::{
+    Amplification, MAX_STATE, Mat2, amplification_matrices, amplification_matrix,
+    amplification_matrix_n,
+};
 pub use spectrum::{
-    Class, Eigenvalue, Spectrum, class_of, classify, classify_2x2, complex_pair,
-    period_and_damping, spectrum,
+    Class, Eigenvalue, Spectrum, class_of, classify, classify_2x2, classify_matrix, complex_pair,
+    OMEGA_INFINITY, deciding_eigenvalues, exact_eigenvalues, period_and_damping, principal_pair,
+    rho_infinity, spectral_radius_at,
+    spectrum, velocity_decay,
 };
 pub use sweep::{
     BuiltinSweep, ClassCounts, Grid, Interval, LANES, SweepPoint, classify_point, sweep,

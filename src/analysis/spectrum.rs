@@ -3,8 +3,8 @@
 use num_complex::Complex64;
 use serde::Serialize;
 
-use super::eigen::{Eig2, det2, spectral_radius};
-use super::linearise::{Mat2, amplification_matrix};
+use super::eigen::{Eig2, deflated_eigenvalues, deflated_roots, eigenvalues_of, spectral_radius};
+use super::linearise::{Amplification, Mat2, amplification_matrix};
 use crate::method::Integrator;
 use crate::model::StepError;
 
@@ -15,6 +15,12 @@ pub struct Eigenvalue {
     pub re: f64,
     /// Imaginary part.
     pub im: f64,
+}
+
+impl From<Complex64> for Eigenvalue {
+    fn from(l: Complex64) -> Self {
+        Eigenvalue { re: l.re, im: l.im }
+    }
 }
 
 /// What the motion at one point of the plane does under the method.
@@ -72,6 +78,91 @@ pub fn classify_2x2(g: &Mat2, tol: f64) -> (Class, f64) {
     (class_of(rho, e.real_non_negative(tol), tol), rho)
 }
 
+/// The eigenvalues that decide stability and monotonicity at `(Ω, δ)`: all of
+/// them, except at Ω = 0, where one copy of the rigid-body root 1 is removed
+/// ([`deflated_eigenvalues`]).
+pub fn deciding_eigenvalues(g: &Amplification, omega: f64) -> Vec<Complex64> {
+    if omega == 0.0 {
+        deflated_eigenvalues(g)
+    } else {
+        eigenvalues_of(g)
+    }
+}
+
+/// Classifies `G` at `(Ω, ·)`: returns the class and ρ. A 2×2 `G` away from
+/// Ω = 0 goes through [`classify_2x2`] (what sweeps do, so `eig` and `sweep`
+/// agree bit for bit); a larger one through [`classify`] on its eigenvalues.
+/// At Ω = 0 the deflated roots decide, each with `tol` widened by its own
+/// round-off bound ([`deflated_roots`]).
+pub fn classify_matrix(g: &Amplification, omega: f64, tol: f64) -> (Class, f64) {
+    if omega == 0.0 {
+        let roots = deflated_roots(g);
+        let rho = roots.iter().fold(0.0_f64, |r, (l, _)| r.max(l.norm()));
+        let stable = roots.iter().all(|(l, e)| l.norm() <= 1.0 + tol + e);
+        let monotone = roots
+            .iter()
+            .all(|(l, e)| l.im.abs() <= tol + e && l.re >= -(tol + e));
+        let class = if !stable {
+            Class::Unstable
+        } else if monotone {
+            Class::StableMonotone
+        } else {
+            Class::StableOscillating
+        };
+        return (class, rho);
+    }
+    match g.mat2() {
+        Some(m) => classify_2x2(&m, tol),
+        None => {
+            let eig = eigenvalues_of(g);
+            (classify(&eig, tol), spectral_radius(&eig))
+        }
+    }
+}
+
+/// The exact one-step eigenvalues `e^{(−δ/2 ± √(δ²/4 − Ω²))}`, positive imaginary part first.
+pub fn exact_eigenvalues(omega: f64, delta: f64) -> [Complex64; 2] {
+    let root = Complex64::new(0.25 * delta * delta - omega * omega, 0.0).sqrt();
+    let half = Complex64::new(-0.5 * delta, 0.0);
+    let (a, b) = ((half + root).exp(), (half - root).exp());
+    if a.im >= b.im { [a, b] } else { [b, a] }
+}
+
+/// Splits eigenvalues into the principal pair (the two closest, as a pair, to
+/// the exact `e^{λΔt}`: the pair that tends to `e^{±iΩ}` as Ω → 0) and the
+/// spurious rest. Returns `(principal, spurious)`.
+pub fn principal_pair(eigenvalues: &[Complex64], omega: f64, delta: f64) -> ([Complex64; 2], Vec<Complex64>) {
+    let exact = exact_eigenvalues(omega, delta);
+    let n = eigenvalues.len();
+    if n <= 2 {
+        let mut p = [Complex64::new(f64::NAN, 0.0); 2];
+        p[..n].copy_from_slice(eigenvalues);
+        return (p, vec![]);
+    }
+    let mut best = (f64::INFINITY, 0, 1);
+    for i in 0..n {
+        for j in 0..n {
+            if i == j {
+                continue;
+            }
+            let cost = (eigenvalues[i] - exact[0]).norm() + (eigenvalues[j] - exact[1]).norm();
+            if cost < best.0 {
+                best = (cost, i, j);
+            }
+        }
+    }
+    let (_, i, j) = best;
+    let (mut a, mut b) = (eigenvalues[i], eigenvalues[j]);
+    if b.im > a.im {
+        std::mem::swap(&mut a, &mut b);
+    }
+    let spurious = (0..n)
+        .filter(|k| *k != i && *k != j)
+        .map(|k| eigenvalues[k])
+        .collect();
+    ([a, b], spurious)
+}
+
 /// The spectral analysis of one method at one point `(Ω, δ)`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Spectrum {
@@ -81,26 +172,43 @@ pub struct Spectrum {
     pub omega: f64,
     /// `δ = Δt·D`.
     pub delta: f64,
-    /// The amplification matrix `G`, row-major, on the method's `(x, v)`.
-    pub matrix: Mat2,
-    /// Eigenvalues of `G`.
+    /// Names of the state's components (rows and columns of `matrix`).
+    pub state: Vec<&'static str>,
+    /// The amplification matrix `G`, row-major, on the method's state.
+    pub matrix: Vec<Vec<f64>>,
+    /// Eigenvalues of `G`: the principal pair first, then the spurious ones.
     pub eigenvalues: Vec<Eigenvalue>,
-    /// `ρ = max |λ|`.
+    /// Eigenvalues beyond the principal pair (a carried acceleration's, the
+    /// previous step's); empty for methods on `(x, v)`.
+    pub spurious: Vec<Eigenvalue>,
+    /// `ρ = max |λ|` over every eigenvalue.
     pub spectral_radius: f64,
-    /// `det G`: the factor by which a step scales phase-space area.
+    /// Largest modulus of the spurious eigenvalues, if any.
+    pub spurious_radius: Option<f64>,
+    /// `det G`: the factor by which a step scales volume in the method's state
+    /// (phase-space area for `(x, v)`).
     pub det: f64,
-    /// For a complex pair `ρe^{±iθ}` where the exact motion oscillates:
+    /// For a complex principal pair `ρe^{±iθ}` where the exact motion oscillates:
     /// `Ω_d/θ − 1`, the relative error of the numerical period `2π/θ` against
     /// the exact `2π/Ω_d`, with `Ω_d = √(Ω² − δ²/4)` (= Ω without damping).
     pub period_error: Option<f64>,
-    /// For a complex pair: the algorithmic damping ratio `−ln ρ / θ`.
+    /// For a complex principal pair: the algorithmic damping ratio `−ln ρ / θ`.
     pub damping_ratio: Option<f64>,
+    /// Unstable, stable-oscillating or stable-monotone (default tolerance).
+    pub class: Class,
+    #[serde(skip)]
+    amplification: Amplification,
 }
 
 impl Spectrum {
-    /// The class of this point (see [`classify`]).
+    /// The class of this point at tolerance `tol` (see [`classify_matrix`]).
     pub fn class(&self, tol: f64) -> Class {
-        classify_2x2(&self.matrix, tol).0
+        classify_matrix(&self.amplification, self.omega, tol).0
+    }
+
+    /// `G`.
+    pub fn amplification(&self) -> &Amplification {
+        &self.amplification
     }
 }
 
@@ -135,21 +243,74 @@ pub fn spectrum<M: Integrator + ?Sized>(
     delta: f64,
 ) -> Result<Spectrum, StepError> {
     let g = amplification_matrix(method, omega, delta)?;
-    let e = Eig2::new(&g);
-    let eig = e.eigenvalues();
-    let (period_error, damping_ratio) = period_and_damping(complex_pair(&eig), omega, delta);
+    let all = eigenvalues_of(&g);
+    let (principal, spurious) = principal_pair(&all, omega, delta);
+    let (period_error, damping_ratio) = period_and_damping(complex_pair(&principal), omega, delta);
+    let (class, _) = classify_matrix(&g, omega, super::DEFAULT_TOLERANCE);
+    let rho = match g.mat2() {
+        Some(m) => Eig2::new(&m).spectral_radius(),
+        None => spectral_radius(&all),
+    };
     Ok(Spectrum {
         method: method.info().name,
         omega,
         delta,
-        matrix: g,
-        eigenvalues: eig
+        state: method.layout().iter().map(|c| c.name).collect(),
+        matrix: g.rows(),
+        eigenvalues: principal
             .iter()
-            .map(|l| Eigenvalue { re: l.re, im: l.im })
+            .chain(&spurious)
+            .map(|l| Eigenvalue::from(*l))
             .collect(),
-        spectral_radius: e.spectral_radius(),
-        det: det2(&g),
+        spurious_radius: (!spurious.is_empty()).then(|| spectral_radius(&spurious)),
+        spurious: spurious.iter().map(|l| Eigenvalue::from(*l)).collect(),
+        spectral_radius: rho,
+        det: g.det(),
         period_error,
         damping_ratio,
+        class,
+        amplification: g,
+    })
+}
+
+/// `ρ(G(Ω, δ))` of any method; NaN when the step fails.
+pub fn spectral_radius_at<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64) -> f64 {
+    amplification_matrix(method, omega, delta).map_or(f64::NAN, |g| match g.mat2() {
+        Some(m) => Eig2::new(&m).spectral_radius(),
+        None => spectral_radius(&eigenvalues_of(&g)),
+    })
+}
+
+/// The velocity's decay per step on `a = −Dv` (K = 0) at `δ = Δt·D`: the
+/// root of `G(0, δ)` beside the rigid-body 1 (`det G` for a method on
+/// `(x, v)`; for larger states the deflated root closest to the exact `e^{−δ}`,
+/// its real part). NaN when the step fails.
+pub fn velocity_decay<M: Integrator + ?Sized>(method: &M, delta: f64) -> f64 {
+    amplification_matrix(method, 0.0, delta).map_or(f64::NAN, |g| {
+        if g.size() == 2 {
+            return g.det();
+        }
+        let exact = (-delta).exp();
+        deflated_eigenvalues(&g)
+            .into_iter()
+            .min_by(|a, b| (a - exact).norm().total_cmp(&(b - exact).norm()))
+            .map_or(f64::NAN, |l| l.re)
+    })
+}
+
+/// The Ω at which [`rho_infinity`] evaluates the limit: `G(Ω)` is rational in
+/// Ω² and reaches its limit like Ω⁻², so at 1e8 it equals the limit to round-off.
+pub const OMEGA_INFINITY: f64 = 1e8;
+
+/// `ρ∞ = lim ρ(G(Ω, 0))` as Ω → ∞ (unresolved stiff modes, Δt ≫ T): ρ of
+/// `G(`[`OMEGA_INFINITY`]`, 0)` with coalescing eigenvalues merged into their
+/// mean (see [`super::merge_clusters`]), since the roots of the α family meet at
+/// `−ρ∞` and split by `ε^{1/3}` under round-off. Meaningful for methods stable
+/// at every Ω; for others it is the (large) ρ at 1e8. NaN when the step fails.
+pub fn rho_infinity<M: Integrator + ?Sized>(method: &M) -> f64 {
+    amplification_matrix(method, OMEGA_INFINITY, 0.0).map_or(f64::NAN, |g| {
+        let mut eig = eigenvalues_of(&g);
+        super::eigen::merge_clusters(&mut eig, g.max_abs().max(1.0));
+        spectral_radius(&eig)
     })
 }

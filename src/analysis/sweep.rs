@@ -1,15 +1,16 @@
 //! Classifying an N×N grid of the (Ω, δ) plane, in parallel.
 //!
-//! The inner loop allocates nothing: each point steps two basis vectors on a
-//! scalar spring (the method's own step, inlined) and takes the closed-form
-//! 2×2 eigenvalues.
+//! For methods on `(x, v)` the inner loop allocates nothing: each point steps
+//! two basis vectors on four lanes at once (the method's own step, inlined)
+//! and takes the closed-form 2×2 eigenvalues. Methods with larger states
+//! (the α family, BDF2) take faer's eigenvalues point by point.
 
 use rayon::prelude::*;
 use serde::Serialize;
 
 use super::eigen::{Eig2, det2};
-use super::linearise::{Mat2, amplification_matrices, amplification_matrix};
-use super::spectrum::{Class, class_of, classify_2x2};
+use super::linearise::{Amplification, Mat2, amplification_matrices, amplification_matrix};
+use super::spectrum::{Class, class_of, classify_matrix};
 use crate::method::{Integrator, Method, MethodVisitor};
 
 /// A closed interval `[lo, hi]` of Ω or δ.
@@ -55,7 +56,7 @@ pub struct SweepPoint {
     pub class: Class,
     /// ρ(G), NaN when the step failed.
     pub spectral_radius: f64,
-    /// det G, NaN when the step failed.
+    /// det G (on the method's whole state), NaN when the step failed.
     pub det: f64,
 }
 
@@ -89,7 +90,8 @@ impl ClassCounts {
     }
 }
 
-/// Classifies one point; a failed step is unstable with NaN ρ and det.
+/// Classifies one point ([`classify_matrix`], as `eig` does); a failed step
+/// is unstable with NaN ρ and det.
 #[inline]
 pub fn classify_point<M: Integrator + ?Sized>(
     method: &M,
@@ -122,8 +124,15 @@ fn classify_lanes<M: Integrator + ?Sized>(
     tol: f64,
     out: &mut [SweepPoint],
 ) {
-    let Ok(g) = amplification_matrices(method, omega, delta) else {
-        // Some lane failed to step: fall back to one point at a time.
+    let rigid = omega.contains(&0.0);
+    let lanes = if rigid {
+        None
+    } else {
+        amplification_matrices(method, omega, delta).ok()
+    };
+    let Some(g) = lanes else {
+        // Some lane failed to step, or sits at Ω = 0 where the rigid-body
+        // root is deflated: one point at a time.
         for (l, p) in out.iter_mut().enumerate() {
             *p = classify_point(method, omega[l], delta[l], tol);
         }
@@ -153,21 +162,21 @@ fn classify_lanes<M: Integrator + ?Sized>(
         } else {
             // Overflowed squares (|λ| > 1e154) or NaN: the careful path.
             let m: Mat2 = [[g[0][0].0[l], g[0][1].0[l]], [g[1][0].0[l], g[1][1].0[l]]];
-            point_of(&m, omega[l], delta[l], tol)
+            point_of(&Amplification::from_rows(&[&m[0], &m[1]]), omega[l], delta[l], tol)
         };
     }
 }
 
-/// Classifies one amplification matrix ([`classify_2x2`]).
+/// Classifies one amplification matrix ([`classify_matrix`]).
 #[inline]
-fn point_of(g: &Mat2, omega: f64, delta: f64, tol: f64) -> SweepPoint {
-    let (class, spectral_radius) = classify_2x2(g, tol);
+fn point_of(g: &Amplification, omega: f64, delta: f64, tol: f64) -> SweepPoint {
+    let (class, spectral_radius) = classify_matrix(g, omega, tol);
     SweepPoint {
         omega,
         delta,
         class,
         spectral_radius,
-        det: det2(g),
+        det: g.det(),
     }
 }
 
@@ -182,6 +191,12 @@ fn sweep_row<M: Integrator + ?Sized>(
 ) {
     let n = grid.resolution;
     let delta = grid.delta.point(j, n);
+    if method.layout().len() != 2 {
+        for (i, p) in row.iter_mut().enumerate() {
+            *p = classify_point(method, grid.omega.point(i, n), delta, tol);
+        }
+        return;
+    }
     for (c, chunk) in row.chunks_mut(LANES).enumerate() {
         let omega: [f64; LANES] =
             std::array::from_fn(|l| grid.omega.point((c * LANES + l).min(n - 1), n));

@@ -25,7 +25,7 @@ impl Integrator for BackwardEuler {
             family: "implicit-rule",
             solve: Solve::Implicit,
             symplectic: false,
-            order: 1,
+            order: Some(1),
             description: "q₊ = q + Δt·f(q₊); unconditionally stable and monotone, damps".into(),
         }
     }
@@ -58,7 +58,7 @@ impl Integrator for Trapezoidal {
             family: "implicit-rule",
             solve: Solve::Implicit,
             symplectic: false,
-            order: 2,
+            order: Some(2),
             description: "q₊ = q + Δt/2·(f(q) + f(q₊)); stable, no damping".into(),
         }
     }

@@ -6,32 +6,84 @@
 //! amplification matrix, and simulation runs it on real forces; nothing else
 //! describes a method.
 //!
-//! [`Method`] is the closed set of built-in methods, parsed from spec strings
-//! such as `rk4` or `newmark:beta=0.3,gamma=0.6`.
+//! [`Method`] holds a built-in method or one read from a file, parsed from
+//! spec strings such as `rk4`, `newmark:beta=0.3,gamma=0.6`,
+//! `hht-alpha:alpha=-0.1` or `rk:examples/methods/ralston3.toml`.
 
+mod alpha;
+mod bathe;
+mod file;
 mod implicit;
+mod multistep;
 mod newmark;
 mod newton;
 mod runge_kutta;
+mod splitting;
 mod symplectic;
+mod wilson;
 
 use std::fmt;
 use std::str::FromStr;
+use std::sync::Arc;
 
 use serde::Serialize;
 
+pub use alpha::{Alpha, AlphaKind};
+pub use bathe::Bathe;
+pub use file::{read_splitting, read_tableau};
 pub use implicit::{BackwardEuler, Trapezoidal};
+pub use multistep::{Bdf2, Stormer};
 pub use newmark::{NAMED_MEMBERS as NEWMARK_MEMBERS, Newmark};
 pub use newton::{MAX_NEWTON_ITERATIONS, NEWTON_RELATIVE_TOLERANCE};
-pub use runge_kutta::{ExplicitRk, FORWARD_EULER, RK3, RK4};
+pub use runge_kutta::{ExplicitRk, FORWARD_EULER, RK3, RK4, Structure, Tableau};
+pub use splitting::Splitting;
 pub use symplectic::{Leapfrog, SymplecticEuler};
+pub use wilson::WilsonTheta;
 
 use crate::model::{Force, StepError, Vector};
+
+/// How many vectors a method may carry beyond `(x, v)` (see [`State::carried`]).
+pub const MAX_CARRIED: usize = 2;
+
+/// Where one component of a method's state lives in a [`State`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Slot {
+    /// [`State::x`].
+    X,
+    /// [`State::v`].
+    V,
+    /// [`State::carried`]`[i]`.
+    Carried(usize),
+}
+
+/// One component of a method's state: where it lives and what it is called.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Component {
+    /// Where it lives.
+    pub slot: Slot,
+    /// Its name (`x_n`, `v_n`, `a_n`, `x_{n−1}`).
+    pub name: &'static str,
+}
+
+/// The state of a one-step method on `(x, v)`: today's methods, Runge–Kutta,
+/// splittings. `m = 2`.
+pub const XV: &[Component] = &[
+    Component {
+        slot: Slot::X,
+        name: "x_n",
+    },
+    Component {
+        slot: Slot::V,
+        name: "v_n",
+    },
+];
 
 /// What a method carries from step to step.
 ///
 /// `x` and `v` are the method's own variables (for [`Leapfrog`], `v` is the
 /// staggered `v_{n−1/2}`); read the synchronous pair with [`Integrator::observe`].
+/// Methods whose state is more than `(x, v)` keep the rest in `carried`
+/// and say so in [`Integrator::layout`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct State<V> {
     /// Position `x_n`.
@@ -41,18 +93,24 @@ pub struct State<V> {
     /// Time `t_n`.
     pub t: f64,
     /// `a(x_n, v_n, t_n)` when the previous step already evaluated it
-    /// (first-same-as-last); `None` makes the method evaluate it.
+    /// (first-same-as-last); `None` makes the method evaluate it. A cache,
+    /// not state: it is always a function of `(x_n, v_n, t_n)`.
     pub accel: Option<V>,
+    /// The quantities a method carries beyond `(x, v)` (an algorithmic
+    /// acceleration, the previous step); zero where unused.
+    pub carried: [V; MAX_CARRIED],
 }
 
 impl<V: Vector> State<V> {
-    /// A state with no cached acceleration.
+    /// A state with no cached acceleration and nothing carried.
     pub fn new(x: V, v: V, t: f64) -> Self {
+        let carried = std::array::from_fn(|_| x.zeros_like());
         State {
             x,
             v,
             t,
             accel: None,
+            carried,
         }
     }
 
@@ -72,6 +130,26 @@ impl<V: Vector> State<V> {
         self.v = v;
         self.accel = accel;
         self.t += dt;
+    }
+
+    /// The vector in `slot`.
+    #[inline]
+    pub fn slot(&self, slot: Slot) -> &V {
+        match slot {
+            Slot::X => &self.x,
+            Slot::V => &self.v,
+            Slot::Carried(i) => &self.carried[i],
+        }
+    }
+
+    /// The vector in `slot`, to change it.
+    #[inline]
+    pub fn slot_mut(&mut self, slot: Slot) -> &mut V {
+        match slot {
+            Slot::X => &mut self.x,
+            Slot::V => &mut self.v,
+            Slot::Carried(i) => &mut self.carried[i],
+        }
     }
 }
 
@@ -108,8 +186,8 @@ pub struct MethodInfo {
     pub solve: Solve,
     /// Symplectic on general (nonlinear) Hamiltonian problems.
     pub symplectic: bool,
-    /// Order of accuracy.
-    pub order: u32,
+    /// Order of accuracy, where known.
+    pub order: Option<u32>,
     /// One line.
     pub description: String,
 }
@@ -128,6 +206,13 @@ pub trait Integrator: Sync {
         State::new(x0, v0, t0)
     }
 
+    /// The components of the state, in the order of `G`'s rows and columns:
+    /// `(x, v)` for one-step methods, more for methods that carry an
+    /// acceleration or the previous step. The linearisation probes each.
+    fn layout(&self) -> &'static [Component] {
+        XV
+    }
+
     /// Advances `state` by one step of length `dt`.
     fn step<V: Vector, F: Force<V>>(
         &self,
@@ -143,8 +228,10 @@ pub trait Integrator: Sync {
     }
 }
 
-/// The built-in methods.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A method: built in, or read from a file (`rk:FILE.toml`, `partitioned:FILE.toml`).
+///
+/// Cheap to clone (file methods are shared).
+#[derive(Clone, Debug, PartialEq)]
 pub enum Method {
     /// [`FORWARD_EULER`].
     ForwardEuler,
@@ -162,6 +249,20 @@ pub enum Method {
     Leapfrog,
     /// A [`Newmark`] member (named or not).
     Newmark(Newmark),
+    /// A member of the α family ([`Alpha`]).
+    Alpha(Alpha),
+    /// [`WilsonTheta`].
+    WilsonTheta(WilsonTheta),
+    /// [`Bathe`].
+    Bathe,
+    /// [`Bdf2`].
+    Bdf2,
+    /// [`Stormer`].
+    Stormer,
+    /// A Runge–Kutta method by its tableau ([`Tableau`]).
+    Tableau(Arc<Tableau>),
+    /// A splitting method by its coefficients ([`Splitting`]).
+    Splitting(Arc<Splitting>),
 }
 
 /// Runs `$body` with `$m` bound to the family value behind a [`Method`].
@@ -196,8 +297,27 @@ macro_rules! with_method {
                 let $m = &Leapfrog;
                 $body
             }
-            Method::Newmark(n) => {
-                let $m = n;
+            Method::Newmark($m) => $body,
+            Method::Alpha($m) => $body,
+            Method::WilsonTheta($m) => $body,
+            Method::Bathe => {
+                let $m = &Bathe;
+                $body
+            }
+            Method::Bdf2 => {
+                let $m = &Bdf2;
+                $body
+            }
+            Method::Stormer => {
+                let $m = &Stormer;
+                $body
+            }
+            Method::Tableau(t) => {
+                let $m: &Tableau = t;
+                $body
+            }
+            Method::Splitting(s) => {
+                let $m: &Splitting = s;
                 $body
             }
         }
@@ -207,6 +327,9 @@ macro_rules! with_method {
 impl Integrator for Method {
     fn info(&self) -> MethodInfo {
         with_method!(self, m => m.info())
+    }
+    fn layout(&self) -> &'static [Component] {
+        with_method!(self, m => m.layout())
     }
     #[inline]
     fn start<V: Vector, F: Force<V>>(&self, force: &F, x0: V, v0: V, t0: f64, dt: f64) -> State<V> {
@@ -237,6 +360,39 @@ pub trait MethodVisitor {
     fn visit<M: Integrator>(self, method: &M) -> Self::Output;
 }
 
+/// The parameterised families a spec string can name, with their parameters'
+/// ranges: `(family, parameter, lowest, highest, what the range means)`.
+pub const FAMILY_PARAMETERS: [(&str, &str, f64, f64, &str); 4] = [
+    (
+        "generalized-alpha",
+        "rho",
+        0.0,
+        1.0,
+        "ρ∞ ∈ [0, 1]: 0 annihilates the highest frequencies in one step, 1 keeps them",
+    ),
+    (
+        "hht-alpha",
+        "alpha",
+        -1.0 / 3.0,
+        0.0,
+        "α ∈ [−1/3, 0]: second order and unconditionally stable only there",
+    ),
+    (
+        "wbz-alpha",
+        "alpha",
+        -1.0 / 3.0,
+        0.0,
+        "α ∈ [−1/3, 0]: second order and unconditionally stable only there",
+    ),
+    (
+        "wilson-theta",
+        "theta",
+        1.0,
+        f64::INFINITY,
+        "θ ≥ 1 (θ = 1 is linear acceleration; unconditionally stable from θ ≈ 1.37)",
+    ),
+];
+
 impl Method {
     /// Runs `visitor` with the family value behind this method: one dispatch
     /// for a whole sweep instead of one per step.
@@ -244,8 +400,8 @@ impl Method {
         with_method!(self, m => visitor.visit(m))
     }
 
-    /// Every built-in method, in the order `steplab methods` lists them.
-    pub fn builtin() -> Vec<Method> {
+    /// The methods of the lecture notes, in the order the report draws them.
+    pub fn seed() -> Vec<Method> {
         let mut all = vec![
             Method::ForwardEuler,
             Method::BackwardEuler,
@@ -264,9 +420,39 @@ impl Method {
         all
     }
 
-    /// The spec name (`rk4`, `central-difference`, `newmark:beta=0.3,gamma=0.6`).
+    /// Every built-in method, in the order `steplab methods` lists them: the
+    /// notes' methods, then the structural-dynamics families (one member each,
+    /// the common default), the Gauss methods, BDF2 and the symplectic splittings.
+    pub fn builtin() -> Vec<Method> {
+        let mut all = Method::seed();
+        all.extend([
+            Method::Alpha(Alpha::generalized(0.8)),
+            Method::Alpha(Alpha::hht(-0.1)),
+            Method::Alpha(Alpha::wbz(-0.1)),
+            Method::WilsonTheta(WilsonTheta { theta: 1.4 }),
+            Method::Bathe,
+            Method::Tableau(Arc::new(Tableau::implicit_midpoint())),
+            Method::Tableau(Arc::new(Tableau::gauss_legendre_2())),
+            Method::Bdf2,
+            Method::Splitting(Arc::new(Splitting::velocity_verlet())),
+            Method::Splitting(Arc::new(Splitting::position_verlet())),
+            Method::Splitting(Arc::new(Splitting::symplectic_euler_b())),
+            Method::Stormer,
+            Method::Splitting(Arc::new(Splitting::forest_ruth())),
+            Method::Splitting(Arc::new(Splitting::yoshida4())),
+        ]);
+        all
+    }
+
+    /// The spec name (`rk4`, `central-difference`, `newmark:beta=0.3,gamma=0.6`;
+    /// a file method's `name`).
     pub fn name(&self) -> String {
         self.info().name
+    }
+
+    /// Size of the state: the dimension of `G` on one degree of freedom.
+    pub fn state_size(&self) -> usize {
+        self.layout().len()
     }
 }
 
@@ -289,16 +475,27 @@ impl fmt::Display for SpecError {
 impl std::error::Error for SpecError {}
 
 fn known_names() -> String {
-    let mut names: Vec<String> = Method::builtin().iter().map(Method::name).collect();
+    let mut names: Vec<String> = Method::builtin()
+        .iter()
+        .filter(|m| !matches!(m, Method::Alpha(_) | Method::WilsonTheta(_)))
+        .map(Method::name)
+        .collect();
     names.push("newmark:beta=B,gamma=G".into());
+    names.extend(
+        FAMILY_PARAMETERS
+            .iter()
+            .map(|(family, key, ..)| format!("{family}:{key}=X")),
+    );
+    names.push("rk:FILE.toml".into());
+    names.push("partitioned:FILE.toml".into());
     names.join(", ")
 }
 
-/// Parses a parameter value: a decimal number or a fraction `p/q`.
-fn parse_value(key: &str, text: &str) -> Result<f64, SpecError> {
+/// Parses a number: a decimal or a fraction `p/q` (either may be negative).
+pub fn parse_value(key: &str, text: &str) -> Result<f64, SpecError> {
     let bad = || {
         SpecError(format!(
-            "parameter '{key}' has value '{text}', which is not a number (write e.g. 0.25 or 1/4)"
+            "'{key}' has value '{text}', which is not a number (write e.g. 0.25 or 1/4)"
         ))
     };
     let value = match text.split_once('/') {
@@ -309,61 +506,124 @@ fn parse_value(key: &str, text: &str) -> Result<f64, SpecError> {
         }
         None => text.trim().parse().map_err(|_| bad())?,
     };
-    if !value.is_finite() || value < 0.0 {
+    if !value.is_finite() {
         return Err(SpecError(format!(
-            "parameter '{key}' must be a finite number ≥ 0, got '{text}'"
+            "'{key}' must be a finite number, got '{text}'"
         )));
     }
     Ok(value)
 }
 
+/// `key=value,…` of a spec, each key known to the family and given once.
+fn parse_params(
+    spec: &str,
+    family: &str,
+    params: &str,
+    keys: &[&str],
+) -> Result<Vec<Option<f64>>, SpecError> {
+    let mut values = vec![None; keys.len()];
+    for pair in params.split(',') {
+        let (key, value) = pair.split_once('=').ok_or_else(|| {
+            SpecError(format!(
+                "malformed parameter '{}' in '{spec}': write key=value, e.g. {family}:{}=0.5",
+                pair.trim(),
+                keys[0]
+            ))
+        })?;
+        let key = key.trim();
+        let slot = keys.iter().position(|k| *k == key).ok_or_else(|| {
+            SpecError(format!(
+                "unknown parameter '{key}' for {family}: known parameters are {}",
+                keys.join(", ")
+            ))
+        })?;
+        if values[slot].is_some() {
+            return Err(SpecError(format!(
+                "parameter '{key}' given twice in '{spec}'"
+            )));
+        }
+        values[slot] = Some(parse_value(&format!("parameter '{key}'"), value)?);
+    }
+    Ok(values)
+}
+
+fn newmark_from(spec: &str, params: &str) -> Result<Method, SpecError> {
+    let values = parse_params(spec, "newmark", params, &["beta", "gamma"])?;
+    match (values[0], values[1]) {
+        (Some(beta), _) if beta < 0.0 => Err(SpecError(format!(
+            "parameter 'beta' must be ≥ 0 in '{spec}' (β < 0 gives no member worth analysing)"
+        ))),
+        (Some(_), Some(gamma)) if gamma <= 0.0 => Err(SpecError(format!(
+            "parameter 'gamma' must be > 0 in '{spec}' (γ = 0 has no velocity coupling; every γ < 1/2 is unstable anyway)"
+        ))),
+        (Some(beta), Some(gamma)) => Ok(Method::Newmark(Newmark { beta, gamma })),
+        (None, _) => Err(SpecError(format!("missing parameter 'beta' in '{spec}'"))),
+        (_, None) => Err(SpecError(format!("missing parameter 'gamma' in '{spec}'"))),
+    }
+}
+
+/// A one-parameter family member, its parameter checked against [`FAMILY_PARAMETERS`].
+fn family_member(spec: &str, family: &str, params: Option<&str>) -> Option<Result<Method, SpecError>> {
+    let (_, key, lo, hi, range) = FAMILY_PARAMETERS.iter().find(|f| f.0 == family)?;
+    let build = || -> Result<Method, SpecError> {
+        let params = params.ok_or_else(|| {
+            SpecError(format!(
+                "method '{family}' needs its parameter: {family}:{key}=X ({range})"
+            ))
+        })?;
+        let value = parse_params(spec, family, params, &[key])?[0].ok_or_else(|| {
+            SpecError(format!("missing parameter '{key}' in '{spec}'"))
+        })?;
+        if !(value >= *lo && value <= *hi) {
+            return Err(SpecError(format!(
+                "parameter '{key}' = {value} is out of range in '{spec}': {range}"
+            )));
+        }
+        Ok(match family {
+            "generalized-alpha" => Method::Alpha(Alpha::generalized(value)),
+            "hht-alpha" => Method::Alpha(Alpha::hht(value)),
+            "wbz-alpha" => Method::Alpha(Alpha::wbz(value)),
+            _ => Method::WilsonTheta(WilsonTheta { theta: value }),
+        })
+    };
+    Some(build())
+}
+
 impl FromStr for Method {
     type Err = SpecError;
 
-    /// `name` or `newmark:beta=B,gamma=G` (values may be fractions such as `1/12`).
+    /// `name`, `newmark:beta=B,gamma=G`, `generalized-alpha:rho=R`,
+    /// `hht-alpha:alpha=A`, `wbz-alpha:alpha=A`, `wilson-theta:theta=T`
+    /// (values may be fractions such as `1/12` or `-1/3`), `rk:FILE.toml`
+    /// or `partitioned:FILE.toml`.
     fn from_str(spec: &str) -> Result<Self, SpecError> {
         let spec = spec.trim();
         let (name, params) = match spec.split_once(':') {
             Some((name, params)) => (name.trim(), Some(params)),
             None => (spec, None),
         };
-        if name == "newmark" {
-            let params = params.ok_or_else(|| {
-                SpecError("method 'newmark' needs parameters: newmark:beta=B,gamma=G".into())
-            })?;
-            let (mut beta, mut gamma) = (None, None);
-            for pair in params.split(',') {
-                let (key, value) = pair.split_once('=').ok_or_else(|| {
-                    SpecError(format!(
-                        "malformed parameter '{}' in '{spec}': write key=value, e.g. newmark:beta=0.25,gamma=0.5",
-                        pair.trim()
-                    ))
-                })?;
-                let key = key.trim();
-                let slot = match key {
-                    "beta" => &mut beta,
-                    "gamma" => &mut gamma,
-                    _ => {
-                        return Err(SpecError(format!(
-                            "unknown parameter '{key}' for newmark: known parameters are beta, gamma"
-                        )));
-                    }
-                };
-                if slot.is_some() {
-                    return Err(SpecError(format!(
-                        "parameter '{key}' given twice in '{spec}'"
-                    )));
-                }
-                *slot = Some(parse_value(key, value)?);
+        match (name, params) {
+            ("rk", Some(path)) => {
+                return read_tableau(path.trim()).map(|t| Method::Tableau(Arc::new(t)));
             }
-            return match (beta, gamma) {
-                (Some(_), Some(0.0)) => Err(SpecError(format!(
-                    "parameter 'gamma' must be > 0 in '{spec}' (γ = 0 has no velocity coupling; every γ < 1/2 is unstable anyway)"
-                ))),
-                (Some(beta), Some(gamma)) => Ok(Method::Newmark(Newmark { beta, gamma })),
-                (None, _) => Err(SpecError(format!("missing parameter 'beta' in '{spec}'"))),
-                (_, None) => Err(SpecError(format!("missing parameter 'gamma' in '{spec}'"))),
-            };
+            ("partitioned", Some(path)) => {
+                return read_splitting(path.trim()).map(|s| Method::Splitting(Arc::new(s)));
+            }
+            ("rk" | "partitioned", None) => {
+                return Err(SpecError(format!(
+                    "method '{name}' needs a file: {name}:FILE.toml (see examples/methods/)"
+                )));
+            }
+            ("newmark", Some(params)) => return newmark_from(spec, params),
+            ("newmark", None) => {
+                return Err(SpecError(
+                    "method 'newmark' needs parameters: newmark:beta=B,gamma=G".into(),
+                ));
+            }
+            _ => {}
+        }
+        if let Some(member) = family_member(spec, name, params) {
+            return member;
         }
         let method = Method::builtin()
             .into_iter()
@@ -376,7 +636,7 @@ impl FromStr for Method {
             })?;
         if params.is_some() {
             return Err(SpecError(format!(
-                "method '{name}' takes no parameters (only newmark:beta=B,gamma=G does)"
+                "method '{name}' takes no parameters (see `steplab methods` for those that do)"
             )));
         }
         Ok(method)

@@ -103,7 +103,7 @@ impl Integrator for Newmark {
             // β = 0, γ = 1/2 is velocity Verlet, symplectic in the canonical sense;
             // other γ = 1/2 members preserve area on linear problems only.
             symplectic: self.beta == 0.0 && self.gamma == 0.5,
-            order: if self.gamma == 0.5 { 2 } else { 1 },
+            order: Some(if self.gamma == 0.5 { 2 } else { 1 }),
             description,
         }
     }

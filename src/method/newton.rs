@@ -30,6 +30,8 @@ pub(crate) struct ImplicitStage<'a, V> {
 
 /// The end state an [`ImplicitStage`]'s solution defines.
 pub(crate) struct StageSolution<V> {
+    /// The unknown `u` itself (more accurate than `a` where `x̂ + cx·u` cancels).
+    pub u: V,
     pub x: V,
     pub v: V,
     /// `a(x, v, t)` evaluated at the solution (reused by the next step).
@@ -55,7 +57,7 @@ impl<V: Vector> ImplicitStage<'_, V> {
             let a = force.accel(self.x_hat, self.v_hat, self.t);
             let u = self.b.plus(&[(self.s, &a)]);
             let (x, v) = self.end_state(&u);
-            return Ok(StageSolution { x, v, a });
+            return Ok(StageSolution { u, x, v, a });
         }
         let linear = force.is_linear();
         // For a linear force, Newton from u = 0 is the direct solve
@@ -68,7 +70,7 @@ impl<V: Vector> ImplicitStage<'_, V> {
             let (x, v) = self.end_state(&u);
             let a = force.accel(&x, &v, self.t);
             if converged {
-                return Ok(StageSolution { x, v, a });
+                return Ok(StageSolution { u, x, v, a });
             }
             if iteration == MAX_NEWTON_ITERATIONS {
                 break;
@@ -93,4 +95,90 @@ impl<V: Vector> ImplicitStage<'_, V> {
             iterations: MAX_NEWTON_ITERATIONS,
         })
     }
+}
+
+/// Solves the coupled stages of a fully implicit Runge–Kutta method on
+/// `q' = (v, a(x, v, t))` by simplified Newton (the force Jacobians taken once,
+/// at `(x, v, t)`; exact in one iteration for a linear force, started from
+/// `K = 0` so that it is the direct solve).
+///
+/// With `V_i = v + Δt·Σ_j a_ij·K_j` and `X_i = x + Δt·Σ_j a_ij·V_j`, the
+/// unknowns `K_i = a(X_i, V_i, t + c_iΔt)` have the Newton matrix with blocks
+/// `δ_ij·I − Δt²·(A²)_ij·∂a/∂x − Δt·a_ij·∂a/∂v`, one `sn × sn` LU (faer) per step.
+/// Returns the stage velocities `V_i` and accelerations `K_i`.
+pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
+    force: &F,
+    x: &V,
+    v: &V,
+    t: f64,
+    dt: f64,
+    a: &[Vec<f64>],
+    c: &[f64],
+) -> Result<(Vec<V>, Vec<V>), StepError> {
+    use faer::Mat;
+    use faer::linalg::solvers::Solve;
+
+    let s = c.len();
+    let n = x.dim();
+    let (jx, jv) = force.jacobians(x, v, t).ok_or(StepError::NoJacobian)?;
+    let a2 = |i: usize, j: usize| (0..s).map(|k| a[i][k] * a[k][j]).sum::<f64>();
+    let matrix = Mat::<f64>::from_fn(s * n, s * n, |r, col| {
+        let (i, p) = (r / n, r % n);
+        let (j, q) = (col / n, col % n);
+        let identity = if r == col { 1.0 } else { 0.0 };
+        identity - dt * dt * a2(i, j) * jx[(p, q)] - dt * a[i][j] * jv[(p, q)]
+    });
+    let lu = matrix.partial_piv_lu();
+    let stage_values = |k: &[V]| -> (Vec<V>, Vec<V>) {
+        let vs: Vec<V> = (0..s)
+            .map(|i| {
+                let terms: Vec<(f64, &V)> = (0..s).map(|j| (dt * a[i][j], &k[j])).collect();
+                v.plus(&terms)
+            })
+            .collect();
+        let xs: Vec<V> = (0..s)
+            .map(|i| {
+                let terms: Vec<(f64, &V)> = (0..s).map(|j| (dt * a[i][j], &vs[j])).collect();
+                x.plus(&terms)
+            })
+            .collect();
+        (xs, vs)
+    };
+    let linear = force.is_linear();
+    let mut k: Vec<V> = if linear {
+        vec![x.zeros_like(); s]
+    } else {
+        vec![force.accel(x, v, t); s]
+    };
+    for _ in 0..MAX_NEWTON_ITERATIONS {
+        let (xs, vs) = stage_values(&k);
+        let mut rhs = Mat::<f64>::zeros(s * n, 1);
+        for i in 0..s {
+            let f = force.accel(&xs[i], &vs[i], t + c[i] * dt);
+            for p in 0..n {
+                rhs[(i * n + p, 0)] = k[i].component(p) - f.component(p);
+            }
+        }
+        lu.solve_in_place(rhs.as_mut());
+        let (mut step, mut size) = (0.0_f64, 0.0_f64);
+        for (i, ki) in k.iter_mut().enumerate() {
+            for p in 0..n {
+                let du = rhs[(i * n + p, 0)];
+                let value = ki.component(p) - du;
+                ki.set_component(p, value);
+                step = step.max(du.abs());
+                size = size.max(value.abs());
+            }
+        }
+        if !(step.is_finite() && size.is_finite()) {
+            return Err(StepError::Singular);
+        }
+        if linear || step <= NEWTON_RELATIVE_TOLERANCE * size.max(f64::MIN_POSITIVE) {
+            let (_, vs) = stage_values(&k);
+            return Ok((vs, k));
+        }
+    }
+    Err(StepError::NoConvergence {
+        iterations: MAX_NEWTON_ITERATIONS,
+    })
 }

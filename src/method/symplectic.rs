@@ -34,7 +34,7 @@ impl Integrator for SymplecticEuler {
             family: "symplectic",
             solve: Solve::Explicit,
             symplectic: true,
-            order: 1,
+            order: Some(1),
             description: "v₊ = v + Δt·a(x, v); x₊ = x + Δt·v₊; preserves phase-space area".into(),
         }
     }
@@ -58,7 +58,7 @@ impl Integrator for Leapfrog {
             family: "symplectic",
             solve: Solve::Explicit,
             symplectic: true,
-            order: 2,
+            order: Some(2),
             description: "staggered symplectic Euler on (x_n, v_{n−1/2}); exact position under constant acceleration".into(),
         }
     }

@@ -58,7 +58,7 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
             .iter()
             .zip(&data)
             .map(|(m, d)| Curve {
-                method: *m,
+                method: m.clone(),
                 label: None,
                 points: d.iter().map(|p| (p.0, magnitude(value(p)))).collect(),
             })

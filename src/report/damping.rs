@@ -4,7 +4,7 @@ use plotters::prelude::*;
 
 use super::style::*;
 use super::{Context, Figure};
-use crate::analysis::{amplification_matrix, det2};
+use crate::analysis::velocity_decay;
 
 const SAMPLES: usize = 600;
 const R_RANGE: (f64, f64) = (-1.5, 1.5);
@@ -13,10 +13,8 @@ const MONOTONE_BAND: RGBColor = RGBColor(206, 236, 200);
 
 pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
     let d_max = ctx.options.delta_max;
-    // With K = 0 one eigenvalue of G is exactly 1 (position drifts freely),
-    // so the other is r = det G.
     let curves = sample_curves(&ctx.options.methods, d_max, SAMPLES, |m, d| {
-        amplification_matrix(m, 0.0, d).map_or(f64::NAN, |g| det2(&g))
+        velocity_decay(m, d)
     });
     let spec = LineChart {
         title: "Velocity decay on a = −Dv: v₊ = r·v",

@@ -111,7 +111,7 @@ fn figure(ctx: &Context, setting: &Setting) -> Draw<Figure> {
                 })
                 .collect();
             Curve {
-                method: *m,
+                method: m.clone(),
                 points,
                 label: None,
             }
@@ -119,7 +119,7 @@ fn figure(ctx: &Context, setting: &Setting) -> Draw<Figure> {
         .collect();
     let bounds: Vec<(Method, f64)> = methods
         .iter()
-        .filter_map(|m| modified_energy_bound(m, setting.omega).map(|b| (*m, b)))
+        .filter_map(|m| modified_energy_bound(m, setting.omega).map(|b| (m.clone(), b)))
         .filter(|(_, b)| *b > 1e-14)
         .collect();
     let x_max = setting.periods;

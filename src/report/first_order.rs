@@ -10,7 +10,7 @@ use plotters::prelude::*;
 
 use super::style::*;
 use super::{Context, Figure};
-use crate::analysis::{Eig2, amplification_matrix};
+use crate::analysis::spectral_radius_at;
 use crate::method::Method;
 
 /// Rules on the first-order system (symplectic and Newmark methods are not).
@@ -29,8 +29,8 @@ const REGION: RGBColor = RGBColor(178, 208, 236);
 /// `|R(z)|` of a first-order rule, from its step.
 pub fn amplification(method: &Method, re: f64, im: f64) -> f64 {
     let omega = re.hypot(im);
-    amplification_matrix(method, omega, -2.0 * re)
-        .map_or(f64::INFINITY, |g| Eig2::new(&g).spectral_radius())
+    let rho = spectral_radius_at(method, omega, -2.0 * re);
+    if rho.is_nan() { f64::INFINITY } else { rho }
 }
 
 pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {

@@ -5,7 +5,7 @@
 use std::fmt::Write;
 
 use super::{Context, Figure};
-use crate::analysis::{Limit, amplification_matrix, det2, spectrum};
+use crate::analysis::{Limit, amplification_matrix, spectrum};
 use crate::method::Method;
 use crate::scene::{Projectile, run};
 
@@ -90,7 +90,7 @@ pub fn index(ctx: &Context, figures: &[Figure]) -> String {
     );
     let _ = writeln!(md, "|---|---:|---:|---:|---:|");
     for (m, l) in ctx.methods() {
-        let det = amplification_matrix(m, 1.0, 0.0).map_or(f64::NAN, |g| det2(&g));
+        let det = amplification_matrix(m, 1.0, 0.0).map_or(f64::NAN, |g| g.det());
         let _ = writeln!(
             md,
             "| {} | {} | {} | {} | {det:.6} |",

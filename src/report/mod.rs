@@ -9,6 +9,7 @@ mod accuracy;
 mod chain_limit;
 mod damping;
 mod energy;
+mod family;
 mod fireworks;
 mod first_order;
 mod index;
@@ -21,6 +22,7 @@ mod studies;
 pub mod style;
 
 pub use energy::{energy_errors, modified_energy_bound};
+pub use family::{FamilyPoint, family_svg};
 pub use phase_area::{area_ratios, shoelace};
 pub use studies::{convergence_svg, work_precision_svg};
 
@@ -90,7 +92,7 @@ impl Context {
             .methods
             .iter()
             .filter(|m| names.contains(&m.name().as_str()))
-            .copied()
+            .cloned()
             .collect()
     }
 }

@@ -6,7 +6,7 @@ use plotters::prelude::*;
 
 use super::style::*;
 use super::{Context, Figure};
-use crate::analysis::{amplification_matrix, det2};
+use crate::analysis::amplification_matrix;
 use crate::method::{Integrator, Method};
 use crate::model::LinearForce;
 
@@ -75,7 +75,7 @@ pub fn ensemble(method: &Method) -> Vec<Vec<(f64, f64)>> {
 
 /// `(n, measured area / initial area, (det G)ⁿ)` per snapshot.
 pub fn area_ratios(method: &Method) -> Vec<(usize, f64, f64)> {
-    let det = amplification_matrix(method, DT, 0.0).map_or(f64::NAN, |g| det2(&g));
+    let det = amplification_matrix(method, DT, 0.0).map_or(f64::NAN, |g| g.det());
     let polygons = ensemble(method);
     let a0 = shoelace(&polygons[0]);
     SNAPSHOTS

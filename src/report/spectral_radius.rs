@@ -4,7 +4,7 @@ use plotters::prelude::*;
 
 use super::style::*;
 use super::{Context, Figure};
-use crate::analysis::{Eig2, amplification_matrix};
+use crate::analysis::spectral_radius_at;
 
 /// Samples along Ω.
 const SAMPLES: usize = 600;
@@ -14,7 +14,7 @@ const RHO_MAX: f64 = 2.0;
 pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
     let w_max = ctx.options.omega_max;
     let curves = sample_curves(&ctx.options.methods, w_max, SAMPLES, |m, w| {
-        amplification_matrix(m, w, 0.0).map_or(f64::NAN, |g| Eig2::new(&g).spectral_radius())
+        spectral_radius_at(m, w, 0.0)
     });
     let spec = LineChart {
         title: "Spectral radius on the oscillator a = −Kx",

@@ -26,7 +26,7 @@ pub fn work_precision_svg(
         .iter()
         .zip(points)
         .map(|(m, ps)| Curve {
-            method: *m,
+            method: m.clone(),
             label: None,
             points: finite_positive(ps.iter().filter(|p| !p.diverged).map(|p| {
                 (
@@ -80,7 +80,7 @@ pub fn convergence_svg(
         .zip(results)
         .filter(|(_, r)| r.order.is_some())
         .map(|(m, r)| Curve {
-            method: *m,
+            method: m.clone(),
             label: Some(format!("{} ({:.2})", m.name(), r.order.unwrap_or(f64::NAN))),
             points: finite_positive(r.points.iter().copied()),
         })

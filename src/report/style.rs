@@ -32,7 +32,7 @@ pub const X_LABEL_AREA: u32 = 70;
 pub const Y_LABEL_AREA: u32 = 95;
 
 /// Ten well-separated colours (Tableau 10) and two more.
-const PALETTE: [RGBColor; 12] = [
+pub const PALETTE: [RGBColor; 12] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
@@ -338,7 +338,7 @@ where
             }
         }
         over(&mut chart)?;
-        let drawn: Vec<Method> = spec.curves.iter().map(|c| c.method).collect();
+        let drawn: Vec<Method> = spec.curves.iter().map(|c| c.method.clone()).collect();
         let mut entries = method_entries(&drawn, spec.methods);
         for (e, c) in entries.iter_mut().zip(&spec.curves) {
             if let Some(label) = &c.label {
@@ -421,7 +421,7 @@ pub fn sample_curves(
     methods
         .iter()
         .map(|m| Curve {
-            method: *m,
+            method: m.clone(),
             label: None,
             points: (0..=samples)
                 .map(|i| {

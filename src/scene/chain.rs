@@ -70,6 +70,17 @@ impl Force<DVector> for ChainForce {
             Err(StepError::Singular)
         }
     }
+    fn jacobians(&self, x: &DVector, _v: &DVector, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+        let n = x.0.len();
+        Some((
+            Mat::from_fn(n, n, |i, j| match i.abs_diff(j) {
+                0 => -2.0 * self.k,
+                1 => self.k,
+                _ => 0.0,
+            }),
+            Mat::from_fn(n, n, |i, j| if i == j { -self.d } else { 0.0 }),
+        ))
+    }
     fn is_linear(&self) -> bool {
         true
     }

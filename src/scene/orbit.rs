@@ -1,6 +1,8 @@
 //! The notes' example: a planet around a fixed sun at the origin, full
 //! inverse-square gravity, in 2D. Exact solution through Kepler's equation.
 
+use faer::Mat;
+
 use super::Scene;
 use crate::model::{Force, StepError, VecN};
 
@@ -43,6 +45,18 @@ impl Force<VecN<2>> for KeplerForce {
             (m[1][1] * r.0[0] - m[0][1] * r.0[1]) / det,
             (m[0][0] * r.0[1] - m[1][0] * r.0[0]) / det,
         ]))
+    }
+    fn jacobians(&self, x: &VecN<2>, _v: &VecN<2>, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+        let [px, py] = x.0;
+        let r2 = px * px + py * py;
+        let r5 = r2 * r2 * r2.sqrt();
+        let p = [px, py];
+        Some((
+            Mat::from_fn(2, 2, |i, j| {
+                (3.0 * p[i] * p[j] - if i == j { r2 } else { 0.0 }) / r5
+            }),
+            Mat::zeros(2, 2),
+        ))
     }
     fn is_velocity_free(&self) -> bool {
         true

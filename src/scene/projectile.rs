@@ -1,5 +1,7 @@
 //! Constant gravity in 2D: the notes' first test equation.
 
+use faer::Mat;
+
 use super::Scene;
 use crate::model::{Force, StepError, VecN};
 
@@ -30,6 +32,12 @@ impl Force<VecN<2>> for GravityDrag {
     ) -> Result<VecN<2>, StepError> {
         let m = 1.0 + cv * self.c;
         Ok(VecN([r.0[0] / m, r.0[1] / m]))
+    }
+    fn jacobians(&self, _x: &VecN<2>, _v: &VecN<2>, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+        Some((
+            Mat::zeros(2, 2),
+            Mat::from_fn(2, 2, |i, j| if i == j { -self.c } else { 0.0 }),
+        ))
     }
     fn is_linear(&self) -> bool {
         true

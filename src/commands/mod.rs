@@ -1,0 +1,105 @@
+//! One module per subcommand: compute with the library, write with `output`.
+
+mod advise;
+mod check;
+mod eig;
+mod family;
+mod limits;
+mod methods;
+mod report;
+mod simulate;
+mod study;
+mod sweep;
+
+use std::io::{self, BufWriter, Write};
+
+use steplab::method::Method;
+
+use crate::cli::{Command, Format};
+use crate::output::{Table, exact};
+
+/// Why a command did not succeed, with the exit code it maps to.
+pub struct Failure {
+    pub code: u8,
+    pub message: String,
+}
+
+impl Failure {
+    /// Bad input: exit 2.
+    pub fn input(message: impl Into<String>) -> Self {
+        Failure {
+            code: 2,
+            message: message.into(),
+        }
+    }
+}
+
+impl From<io::Error> for Failure {
+    fn from(e: io::Error) -> Self {
+        Failure::input(format!("cannot write the output: {e}"))
+    }
+}
+
+/// Runs a command; `Ok` carries the exit code (0, or 1 when `check` finds a failure).
+pub fn run(command: Command) -> Result<u8, Failure> {
+    let stdout = io::stdout();
+    let mut out = BufWriter::new(stdout.lock());
+    let code = match command {
+        Command::Methods(a) => methods::run(a, &mut out).map(|_| 0),
+        Command::Eig(a) => eig::run(a, &mut out).map(|_| 0),
+        Command::Limits(a) => limits::run(a, &mut out).map(|_| 0),
+        Command::Sweep(a) => sweep::run(a, &mut out).map(|_| 0),
+        Command::Check(a) => check::run(a, &mut out),
+        Command::Advise(a) => advise::run(a, &mut out).map(|_| 0),
+        Command::Family(a) => family::run(a, &mut out).map(|_| 0),
+        Command::Report(a) => report::run(a, &mut out).map(|_| 0),
+        Command::Simulate(a) => simulate::run(a, &mut out).map(|_| 0),
+        Command::WorkPrecision(a) => study::work_precision(a, &mut out).map(|_| 0),
+        Command::Converge(a) => study::converge(a, &mut out).map(|_| 0),
+    };
+    let flushed = out.flush().map_err(Failure::from);
+    match (code, flushed) {
+        (Err(f), _) | (Ok(_), Err(f)) if !f.message.contains("Broken pipe") => Err(f),
+        (Ok(code), _) => Ok(code),
+        // A reader that closed the pipe (`| head`) wanted no more: not an error.
+        (Err(_), _) => Ok(0),
+    }
+}
+
+
+pub(crate) fn write_table_or_csv(table: &Table, format: Format, out: &mut impl Write) -> io::Result<()> {
+    match format {
+        Format::Csv => table.write_csv(out),
+        _ => table.write_table(out),
+    }
+}
+
+pub(crate) fn all_if_empty(methods: Vec<Method>) -> Vec<Method> {
+    if methods.is_empty() {
+        Method::builtin()
+    } else {
+        methods
+    }
+}
+
+pub(crate) fn opt_exact(x: Option<f64>) -> String {
+    x.map_or_else(String::new, exact)
+}
+
+pub(crate) fn write_svg(path: &std::path::Path, svg: &str) -> Result<(), Failure> {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "figure.svg".into());
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    steplab::report::write_atomically(dir, &[(name, svg.to_string())]).map_err(|e| {
+        Failure::input(format!(
+            "cannot write '{}': {e} (choose another --svg path)",
+            path.display()
+        ))
+    })
+}
+

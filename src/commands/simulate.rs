@@ -1,0 +1,163 @@
+//! `steplab simulate`, and the scenes the command line names.
+
+use std::io::Write;
+
+use serde_json::json;
+use steplab::scene::{
+    BuiltinScene, Chain, Fireworks, FireworksOptions, Orbit, Oscillator, Projectile,
+};
+
+use super::Failure;
+use crate::cli::{Format, SceneArgs, SimulateArgs};
+use crate::output::{Table, num, opt, write_json};
+
+/// What `--scene` chose.
+enum SceneChoice {
+    Builtin(BuiltinScene),
+    Fireworks(FireworksOptions),
+}
+
+fn scene_of(a: &SceneArgs) -> Result<SceneChoice, Failure> {
+    let no_damping = |name: &str| match a.d {
+        Some(d) if d != 0.0 => Err(Failure::input(format!(
+            "--scene {name} has no damping: use --scene damped (or leave out --d)"
+        ))),
+        _ => Ok(()),
+    };
+    Ok(match a.scene.as_str() {
+        "projectile" => SceneChoice::Builtin(BuiltinScene::Projectile(Projectile::default())),
+        "oscillator" => {
+            no_damping("oscillator")?;
+            SceneChoice::Builtin(BuiltinScene::Oscillator(Oscillator::new(a.k, 0.0)))
+        }
+        "damped" => SceneChoice::Builtin(BuiltinScene::Oscillator(Oscillator::new(
+            a.k,
+            a.d.unwrap_or(0.5),
+        ))),
+        "orbit" => SceneChoice::Builtin(BuiltinScene::Orbit(Orbit::new(a.eccentricity))),
+        "chain" => SceneChoice::Builtin(BuiltinScene::Chain(Chain::new(
+            a.particles.unwrap_or(10) as usize,
+            a.k,
+            a.d.unwrap_or(0.0),
+        ))),
+        _ => SceneChoice::Fireworks(FireworksOptions {
+            seed: a.seed,
+            rockets: a.particles.unwrap_or(12) as usize,
+            ..FireworksOptions::default()
+        }),
+    })
+}
+
+pub(crate) fn studied_scene(a: &SceneArgs) -> Result<BuiltinScene, Failure> {
+    match scene_of(a)? {
+        SceneChoice::Builtin(BuiltinScene::Chain(_)) | SceneChoice::Fireworks(_) => {
+            Err(Failure::input(format!(
+                "--scene {} has no exact solution to measure errors against: choose projectile, oscillator, damped or orbit",
+                a.scene
+            )))
+        }
+        SceneChoice::Builtin(s) => Ok(s),
+    }
+}
+
+pub fn run(a: SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
+    let (key_values, json) = match scene_of(&a.scene)? {
+        SceneChoice::Builtin(scene) => {
+            let dt = a.dt.unwrap_or_else(|| scene.default_dt());
+            let steps = a.steps.map_or_else(
+                || steplab::scene::steps_to(scene.study_time(), dt),
+                |s| s as usize,
+            );
+            let r = scene.run(&a.method, dt, steps);
+            let list = |v: &[f64]| v.iter().map(|c| num(*c)).collect::<Vec<_>>().join(" ");
+            let rows: Vec<(&str, String)> = vec![
+                ("scene", scene.name().into()),
+                ("method", r.method.clone()),
+                ("dt", num(r.dt)),
+                ("steps", format!("{} of {}", r.steps_taken, r.steps)),
+                ("t", num(r.t)),
+                ("final x", list(&r.final_state.x)),
+                ("final v", list(&r.final_state.v)),
+                ("max_position_error", opt(r.max_position_error)),
+                ("final_position_error", opt(r.final_position_error)),
+                ("max_energy_error", opt(r.max_energy_error)),
+                ("final_energy_error", opt(r.final_energy_error)),
+                (
+                    "max_angular_momentum_error",
+                    opt(r.max_angular_momentum_error),
+                ),
+                ("diverged", r.diverged.to_string()),
+                ("force_evaluations", r.force_evaluations.to_string()),
+                ("linear_solves", r.linear_solves.to_string()),
+                ("wall_seconds", num(r.wall_seconds)),
+            ];
+            let mut value = serde_json::to_value(&r).map_err(|e| Failure::input(e.to_string()))?;
+            value["scene"] = json!(scene.name());
+            (rows, value)
+        }
+        SceneChoice::Fireworks(options) => {
+            let dt = a.dt.unwrap_or(0.01);
+            let steps = a.steps.unwrap_or(1000);
+            let mut show = Fireworks::new(options);
+            let start = std::time::Instant::now();
+            let mut max_live = 0;
+            let mut error = None;
+            for _ in 0..steps {
+                if let Err(e) = show.step(&a.method, dt) {
+                    error = Some(e.to_string());
+                    break;
+                }
+                max_live = max_live.max(show.particles.len());
+            }
+            let wall = start.elapsed().as_secs_f64();
+            let diverged = !show
+                .particles
+                .x
+                .iter()
+                .chain(&show.particles.v)
+                .all(|p| p[0].is_finite() && p[1].is_finite());
+            let value = json!({
+                "scene": "fireworks",
+                "method": a.method.name(),
+                "dt": dt,
+                "steps": steps,
+                "t": show.t,
+                "final": {"live_particles": show.particles.len(), "max_live_particles": max_live},
+                "particle_steps": show.particle_steps,
+                "diverged": diverged,
+                "step_error": error,
+                "wall_seconds": wall,
+            });
+            let rows = vec![
+                ("scene", "fireworks".to_string()),
+                ("method", a.method.name()),
+                ("dt", num(dt)),
+                ("steps", steps.to_string()),
+                ("t", num(show.t)),
+                ("live_particles", show.particles.len().to_string()),
+                ("max_live_particles", max_live.to_string()),
+                ("particle_steps", show.particle_steps.to_string()),
+                ("diverged", diverged.to_string()),
+                ("wall_seconds", num(wall)),
+            ];
+            (rows, value)
+        }
+    };
+    match a.format {
+        Format::Json => write_json(out, &json)?,
+        Format::Table => {
+            let mut t = Table::new(vec!["quantity", "value"]);
+            for (k, v) in key_values {
+                t.push(vec![k.into(), v]);
+            }
+            t.write_table(out)?;
+        }
+        Format::Csv => {
+            let mut t = Table::new(key_values.iter().map(|(k, _)| *k).collect());
+            t.push(key_values.into_iter().map(|(_, v)| v).collect());
+            t.write_csv(out)?;
+        }
+    }
+    Ok(())
+}
+

@@ -1,0 +1,119 @@
+//! `steplab sweep`.
+
+use std::io::Write;
+
+use serde::Serialize;
+use steplab::analysis::{self, BuiltinSweep, Grid, Interval, SweepPoint};
+
+use super::Failure;
+use crate::cli::{SweepArgs, SweepFormat};
+use crate::output::{Table, exact, write_json};
+
+const MAX_GRID_BYTES: usize = 4 << 30;
+/// Points a summary sweep may classify (about three minutes at 50 M points/s).
+const MAX_SUMMARY_POINTS: usize = 10_000_000_000;
+
+pub fn run(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
+    let n = a.resolution;
+    if n == 0 {
+        return Err(Failure::input(
+            "--resolution must be at least 1 (e.g. --resolution 400)",
+        ));
+    }
+    let points = n.saturating_mul(n);
+    let stored = a.format != SweepFormat::Summary;
+    let bytes = points.saturating_mul(size_of::<SweepPoint>());
+    if stored && bytes > MAX_GRID_BYTES {
+        let largest = ((MAX_GRID_BYTES / size_of::<SweepPoint>()) as f64).sqrt() as usize;
+        return Err(Failure::input(format!(
+            "--resolution {n} would hold {} GiB of points in memory: use --resolution ≤ {largest}, or --format summary",
+            bytes / (1 << 30)
+        )));
+    }
+    if !stored && points > MAX_SUMMARY_POINTS {
+        let largest = (MAX_SUMMARY_POINTS as f64).sqrt() as usize;
+        return Err(Failure::input(format!(
+            "--resolution {n} means {points} points, more than a sweep classifies in minutes: use --resolution ≤ {largest}"
+        )));
+    }
+    let grid = Grid {
+        omega: Interval {
+            lo: a.omega.0,
+            hi: a.omega.1,
+        },
+        delta: Interval {
+            lo: a.delta.0,
+            hi: a.delta.1,
+        },
+        resolution: n,
+    };
+    let sweeper = BuiltinSweep {
+        grid: &grid,
+        tol: a.tolerance.tolerance,
+    };
+    match a.format {
+        SweepFormat::Summary => {
+            let mut t = Table::new(vec![
+                "method",
+                "points",
+                "unstable",
+                "stable_oscillating",
+                "stable_monotone",
+            ]);
+            for m in &a.method {
+                let c = sweeper.counts(m);
+                t.push(vec![
+                    m.name(),
+                    points.to_string(),
+                    c.unstable.to_string(),
+                    c.stable_oscillating.to_string(),
+                    c.stable_monotone.to_string(),
+                ]);
+            }
+            t.write_table(out)?;
+        }
+        SweepFormat::Csv => {
+            writeln!(out, "method,omega,delta,class,spectral_radius,det")?;
+            for m in &a.method {
+                let name = m.name();
+                for p in sweeper.points(m) {
+                    writeln!(
+                        out,
+                        "{name},{},{},{},{},{}",
+                        exact(p.omega),
+                        exact(p.delta),
+                        p.class.name(),
+                        exact(p.spectral_radius),
+                        exact(p.det)
+                    )?;
+                }
+            }
+        }
+        SweepFormat::Json => {
+            #[derive(Serialize)]
+            struct MethodSweep {
+                method: String,
+                resolution: usize,
+                omega: [f64; 2],
+                delta: [f64; 2],
+                counts: analysis::ClassCounts,
+                points: Vec<SweepPoint>,
+            }
+            let sweeps: Vec<MethodSweep> = a
+                .method
+                .iter()
+                .map(|m| MethodSweep {
+                    method: m.name(),
+                    resolution: n,
+                    omega: [a.omega.0, a.omega.1],
+                    delta: [a.delta.0, a.delta.1],
+                    counts: sweeper.counts(m),
+                    points: sweeper.points(m),
+                })
+                .collect();
+            write_json(out, &sweeps)?;
+        }
+    }
+    Ok(())
+}
+

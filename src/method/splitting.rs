@@ -1,0 +1,183 @@
+//! Splitting (partitioned, composition) methods: a step is `s` pairs of a
+//! drift and a kick,
+//!
+//! ```text
+//! for i = 1…s:   x ← x + a_i·Δt·v;   v ← v + b_i·Δt·a(x, v, t_i)
+//! ```
+//!
+//! with `Σa_i = Σb_i = 1`. Symplectic Euler is `a = [0, 1]`, `b = [1, 0]`;
+//! velocity Verlet `a = [0, 1]`, `b = [1/2, 1/2]`; position Verlet
+//! `a = [1/2, 1/2]`, `b = [1, 0]`; Forest–Ruth and Yoshida's triple jump are
+//! fourth-order compositions of the same two moves.
+//!
+//! With a velocity-dependent force a kick is made explicit by the common rule:
+//! `a` is evaluated with the velocity at the start of the kick. Each drift
+//! advances the time the next kick sees (`t_i = t + Σ_{j≤i} a_j·Δt`).
+//!
+//! A kick that ends the step leaves `a(x₊)` behind for the next step's first
+//! kick when the force does not depend on velocity and the step starts with a
+//! kick (first-same-as-last): velocity Verlet then costs one evaluation per step.
+
+use super::{Integrator, MethodInfo, Solve, State};
+use crate::model::{Force, StepError, Vector};
+
+/// A splitting method by its drift and kick coefficients.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Splitting {
+    /// Spec name.
+    pub name: String,
+    /// One line.
+    pub description: String,
+    /// Order of accuracy, where known.
+    pub order: Option<u32>,
+    /// Drift coefficients `a_i`.
+    pub drift: Vec<f64>,
+    /// Kick coefficients `b_i`.
+    pub kick: Vec<f64>,
+}
+
+/// Why a list of drift and kick coefficients is not a splitting method.
+pub fn validate(drift: &[f64], kick: &[f64]) -> Result<(), String> {
+    if drift.is_empty() {
+        return Err("key 'drift': the list is empty (give e.g. drift = [0, 1])".into());
+    }
+    if drift.len() != kick.len() {
+        return Err(format!(
+            "keys 'drift' and 'kick' have {} and {} coefficients: give one drift and one kick per stage",
+            drift.len(),
+            kick.len()
+        ));
+    }
+    for (key, list) in [("drift", drift), ("kick", kick)] {
+        if let Some(i) = list.iter().position(|c| !c.is_finite()) {
+            return Err(format!("key '{key}': coefficient {} is not finite", i + 1));
+        }
+        let sum: f64 = list.iter().sum();
+        if (sum - 1.0).abs() > 1e-12 {
+            return Err(format!(
+                "key '{key}': the coefficients sum to {sum}, not 1 (to 1e-12): the method would not be consistent"
+            ));
+        }
+    }
+    Ok(())
+}
+
+impl Splitting {
+    fn named(name: &str, description: &str, order: u32, drift: Vec<f64>, kick: Vec<f64>) -> Self {
+        Splitting {
+            name: name.into(),
+            description: description.into(),
+            order: Some(order),
+            drift,
+            kick,
+        }
+    }
+
+    /// Velocity Verlet, kick–drift–kick on synchronous `(x, v)`.
+    pub fn velocity_verlet() -> Self {
+        Self::named(
+            "velocity-verlet",
+            "kick Δt/2, drift Δt, kick Δt/2 on synchronous (x, v); one evaluation per step",
+            2,
+            vec![0.0, 1.0],
+            vec![0.5, 0.5],
+        )
+    }
+
+    /// Position Verlet, drift–kick–drift.
+    pub fn position_verlet() -> Self {
+        Self::named(
+            "position-verlet",
+            "drift Δt/2, kick Δt, drift Δt/2",
+            2,
+            vec![0.5, 0.5],
+            vec![1.0, 0.0],
+        )
+    }
+
+    /// The adjoint of symplectic Euler: drift first, then kick at the new position.
+    pub fn symplectic_euler_b() -> Self {
+        Self::named(
+            "symplectic-euler-b",
+            "x₊ = x + Δt·v; v₊ = v + Δt·a(x₊, v): the adjoint of symplectic Euler",
+            1,
+            vec![1.0, 0.0],
+            vec![0.0, 1.0],
+        )
+    }
+
+    /// Forest–Ruth (1990) in position form: θ = 1/(2 − 2^{1/3}), three evaluations.
+    pub fn forest_ruth() -> Self {
+        let theta = 1.0 / (2.0 - 2f64.cbrt());
+        Self::named(
+            "forest-ruth",
+            "Forest–Ruth fourth-order composition, position form (three evaluations)",
+            4,
+            vec![
+                0.5 * theta,
+                0.5 * (1.0 - theta),
+                0.5 * (1.0 - theta),
+                0.5 * theta,
+            ],
+            vec![theta, 1.0 - 2.0 * theta, theta, 0.0],
+        )
+    }
+
+    /// Yoshida's (1990) triple jump: velocity Verlet steps of `w₁Δt, w₀Δt, w₁Δt`
+    /// with `w₁ = 1/(2 − 2^{1/3})`, `w₀ = 1 − 2w₁`.
+    pub fn yoshida4() -> Self {
+        let w1 = 1.0 / (2.0 - 2f64.cbrt());
+        let w0 = 1.0 - 2.0 * w1;
+        Self::named(
+            "yoshida4",
+            "Yoshida's triple jump of three velocity-Verlet steps, fourth order",
+            4,
+            vec![0.0, w1, w0, w1],
+            vec![0.5 * w1, 0.5 * (w1 + w0), 0.5 * (w0 + w1), 0.5 * w1],
+        )
+    }
+}
+
+impl Integrator for Splitting {
+    fn info(&self) -> MethodInfo {
+        MethodInfo {
+            name: self.name.clone(),
+            family: "splitting",
+            solve: Solve::Explicit,
+            symplectic: true,
+            order: self.order,
+            description: self.description.clone(),
+        }
+    }
+
+    #[inline]
+    fn step<V: Vector, F: Force<V>>(
+        &self,
+        force: &F,
+        state: &mut State<V>,
+        dt: f64,
+    ) -> Result<(), StepError> {
+        let mut cached = state.accel.take();
+        let mut last = None;
+        let mut t = state.t;
+        for (&a, &b) in self.drift.iter().zip(&self.kick) {
+            if a != 0.0 {
+                state.x.axpy(a * dt, &state.v);
+                t += a * dt;
+                cached = None;
+            }
+            last = None;
+            if b != 0.0 {
+                let acc = match cached.take() {
+                    Some(acc) => acc,
+                    None => force.accel(&state.x, &state.v, t),
+                };
+                state.v.axpy(b * dt, &acc);
+                last = Some(acc);
+            }
+        }
+        state.accel = last.filter(|_| force.is_velocity_free());
+        state.t += dt;
+        Ok(())
+    }
+}
