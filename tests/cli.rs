@@ -76,7 +76,8 @@ fn limits_json_gives_every_method_as_the_theory_does() {
         ("fox-goodwin", 6f64.sqrt(), inf, 2.0),
     ];
     let rows = rows.as_array().unwrap();
-    assert_eq!(rows.len(), theory.len());
+    // The notes' methods come first; the other families are checked in tests/families.rs.
+    assert!(rows.len() > theory.len());
     for (row, (name, w, ds, dm)) in rows.iter().zip(theory) {
         assert_eq!(row["method"], name);
         for (key, t) in [
@@ -445,10 +446,29 @@ fn methods_lists_every_builtin_name() {
             "central-difference",
             "linear-acceleration",
             "fox-goodwin",
+            "generalized-alpha:rho=0.8",
+            "hht-alpha:alpha=-0.1",
+            "wbz-alpha:alpha=-0.1",
+            "wilson-theta:theta=1.4",
+            "bathe",
+            "implicit-midpoint",
+            "gauss-legendre-2",
+            "bdf2",
+            "velocity-verlet",
+            "position-verlet",
+            "symplectic-euler-b",
+            "stormer-verlet",
+            "forest-ruth",
+            "yoshida4",
         ]
     );
+    // Every listed name parses back to the method.
+    for name in &names {
+        let o = steplab(&["eig", "-m", name, "--omega", "0.5"]);
+        assert!(o.status.success(), "{name}");
+    }
     for sub in [
-        "methods", "eig", "limits", "sweep", "check", "advise", "report",
+        "methods", "eig", "limits", "sweep", "check", "advise", "report", "family",
     ] {
         let o = steplab(&[sub, "--help"]);
         assert!(

@@ -60,7 +60,7 @@ fn assert_grows_as_predicted(name: &str, e: &[f64], rho: f64) {
 
 fn rho_at(method: &Method, omega: f64, delta: f64) -> f64 {
     spectral_radius(&eigenvalues_2x2(
-        &amplification_matrix(method, omega, delta).unwrap(),
+        &amplification_matrix(method, omega, delta).unwrap().mat2().unwrap(),
     ))
 }
 
@@ -91,8 +91,9 @@ fn oscillator_just_inside_stays_bounded_and_just_outside_grows_as_rho_n() {
         tested += 1;
     }
     assert_eq!(
-        tested, 7,
-        "rk3, rk4, symplectic-euler, leapfrog, central-difference, linear-acceleration, fox-goodwin"
+        tested, 13,
+        "rk3, rk4, symplectic-euler, leapfrog, central-difference, linear-acceleration, fox-goodwin, \
+         velocity-verlet, position-verlet, symplectic-euler-b, stormer-verlet, forest-ruth, yoshida4"
     );
 }
 
@@ -132,7 +133,10 @@ fn damping_just_inside_decays_and_just_outside_grows() {
             assert_grows_as_predicted(&format!("{name} at 1.005·δ_stable"), &outside, rho);
             tested += 1;
         }
-        if let Limit::Finite(limit) = l.delta_monotone {
+        // The sign argument holds for one decaying mode; a carried state mixes several.
+        if let (Limit::Finite(limit), 2) = (l.delta_monotone, method.state_size())
+            && limit > 0.0
+        {
             // Monotone: the velocity decays without changing sign.
             let v_in: Vec<f64> = run(&method, 0.0, d, 0.995 * limit / 2.0, 40)
                 .iter()
@@ -160,7 +164,8 @@ fn damping_just_inside_decays_and_just_outside_grows() {
         }
     }
     assert_eq!(
-        tested, 5,
-        "forward-euler, rk3, rk4, symplectic-euler, leapfrog"
+        tested, 11,
+        "forward-euler, rk3, rk4, symplectic-euler, leapfrog, velocity-verlet, position-verlet, \
+         symplectic-euler-b, stormer-verlet, forest-ruth, yoshida4"
     );
 }

@@ -37,8 +37,8 @@ fn every_svg_is_xml_with_axis_titles_and_readable_text() {
     let svgs: Vec<_> = files.iter().filter(|(f, _)| f.ends_with(".svg")).collect();
     assert_eq!(
         svgs.len(),
-        11 + 16,
-        "11 stability maps and 16 other figures"
+        11 + 20,
+        "11 stability maps and 20 other figures"
     );
     for (file, svg) in svgs {
         let doc = roxmltree::Document::parse(svg).unwrap_or_else(|e| panic!("{file}: {e}"));
@@ -59,6 +59,10 @@ fn every_svg_is_xml_with_axis_titles_and_readable_text() {
             "orbit-trajectories.svg" => &["x", "y"],
             "chain-limit.svg" => &["N particles", "Δt limit"],
             "fireworks.svg" => &[],
+            "structural-spectral-radius.svg" => &["Δt / T", "ρ(G)"],
+            "structural-period-elongation.svg" => &["Δt / T", "(T̄ − T) / T"],
+            "structural-damping.svg" => &["Δt / T", "ξ̄ = −ln ρ / θ"],
+            "compositions-energy.svg" => &["force evaluations", "max |E − E₀| / |E₀|"],
             other => panic!("unexpected figure {other}"),
         };
         for title in expect {
@@ -86,7 +90,7 @@ fn the_index_references_every_figure_and_the_limits() {
             "index does not embed {file}"
         );
     }
-    for m in Method::builtin() {
+    for m in Method::seed() {
         assert!(
             index.contains(&format!("| {} |", m.name())),
             "limits table lacks {m}"
@@ -119,7 +123,7 @@ fn two_runs_give_identical_bytes() {
 #[test]
 fn limit_markers_are_the_computed_limits() {
     let files = report();
-    for m in Method::builtin() {
+    for m in Method::seed() {
         let l = limits(&m, &LimitOptions::default());
         let svg = &files[&format!("stability-{}.svg", m.name().replace([':', '=', ','], "-"))];
         let t = texts(svg);
@@ -237,4 +241,30 @@ fn writing_is_atomic_and_leaves_foreign_files_alone() {
     assert!(leftovers.is_empty(), "the staging folder is removed");
     // An output path under a regular file cannot be written.
     assert!(write_atomically(&dir.join("notes.txt").join("sub"), &files).is_err());
+}
+
+#[test]
+fn the_structural_chart_ends_at_each_methods_rho_infinity() {
+    // The dots at Δt/T = 100 are ρ∞ from the analysis; the curve's last point
+    // is ρ at Δt/T = 100 and lies within 0.05 of it (the α family converges like Ω^(−2/3)).
+    use steplab::analysis::{rho_infinity, spectral_radius_at};
+    for spec in ["generalized-alpha:rho=0.5", "hht-alpha:alpha=-0.1", "bathe", "bdf2"] {
+        let m: Method = spec.parse().unwrap();
+        let at_edge = spectral_radius_at(&m, std::f64::consts::TAU * 100.0, 0.0);
+        assert!((at_edge - rho_infinity(&m)).abs() < 0.05, "{spec}: {at_edge}");
+    }
+    assert!(report().contains_key("structural-spectral-radius.svg"));
+}
+
+#[test]
+fn a_file_method_gets_its_own_figures() {
+    let options = ReportOptions {
+        methods: vec!["rk:examples/methods/ralston3.toml".parse().unwrap(), "rk4".parse().unwrap()],
+        resolution: 40,
+        ..ReportOptions::default()
+    };
+    let files: BTreeMap<String, String> = render(options, &|| {}).unwrap().into_iter().collect();
+    assert!(files.contains_key("stability-ralston3.svg"), "{:?}", files.keys());
+    assert!(files["spectral-radius.svg"].contains("ralston3"));
+    assert!(files["README.md"].contains("| ralston3 |"));
 }

@@ -5,8 +5,8 @@
 //! - **Clusters.** A perturbation ε of a matrix moves a `k`-fold defective
 //!   eigenvalue by `ε^{1/k}` (a triple root by 6e-6 at ε = 2e-16), but the
 //!   mean of the cluster only by `O(ε)`. Eigenvalues closer than
-//!   [`CLUSTER_FACTOR`]`·ε^{1/k}·max(1, max|g_ij|)` to each other (`k` the size of the
-//!   group they would form) are reported as their mean: where the roots of
+//!   [`CLUSTER_FACTOR`]`·ε^{1/k}·s` to each other (`k` the size of the
+//!   group they would form; `s = max(1, max|b_ij|)` of the balanced matrix) are reported as their mean: where the roots of
 //!   generalized-α meet at `−ρ∞` as Ω → ∞, ρ comes out as ρ∞, not ρ∞ ± 1e-5.
 //! - **The rigid-body root.** At K = 0 one eigenvalue is exactly 1 (nothing
 //!   pulls `x` back). [`deflated_eigenvalues`] divides the characteristic
@@ -175,11 +175,17 @@ pub fn eigenvalues_of(g: &Amplification) -> Vec<Complex64> {
     if let Some(m) = g.mat2() {
         return Eig2::new(&m).eigenvalues().to_vec();
     }
-    let mut eig = match eigenvalues(&balanced(g)) {
+    let b = balanced(g);
+    let mut eig = match eigenvalues(&b) {
         Ok(e) => e,
         Err(_) => vec![Complex64::new(f64::NAN, 0.0); g.size()],
     };
-    merge_clusters(&mut eig, g.max_abs().max(1.0));
+    // The balanced matrix's entries are the scale of the round-off: G's own
+    // reach Ω² in the acceleration's row and would merge distinct roots.
+    let scale = (0..b.nrows())
+        .flat_map(|i| (0..b.ncols()).map(move |j| (i, j)))
+        .fold(1.0_f64, |m, (i, j)| m.max(b[(i, j)].abs()));
+    merge_clusters(&mut eig, scale);
     sort_eigenvalues(&mut eig);
     eig
 }

@@ -136,7 +136,7 @@ pub fn amplification_matrix<M: Integrator + ?Sized>(
     Ok(g)
 }
 
-/// `G(Ω_l, δ_l)` for `L` points at once, for a method on `(x, v)`: the same
+/// `G(Ω_l, δ_l)` for `L` points at once, for a state of two components: the same
 /// step code on [`VecN`]; `g[i][j].0[l]` is entry `(i, j)` of point `l`'s matrix.
 #[inline]
 pub fn amplification_matrices<M: Integrator + ?Sized, const L: usize>(
@@ -144,18 +144,21 @@ pub fn amplification_matrices<M: Integrator + ?Sized, const L: usize>(
     omega: &[f64; L],
     delta: &[f64; L],
 ) -> Result<[[VecN<L>; 2]; 2], StepError> {
-    debug_assert_eq!(method.layout().len(), 2, "lanes are for methods on (x, v)");
+    let layout = method.layout();
+    debug_assert_eq!(layout.len(), 2, "lanes are for states of two components");
     let force = LaneSprings {
         k: std::array::from_fn(|l| omega[l] * omega[l]),
         d: *delta,
     };
-    let (one, zero) = (VecN([1.0; L]), VecN([0.0; L]));
+    let zero = VecN([0.0; L]);
     let mut g = [[zero; 2]; 2];
-    for (j, (x, v)) in [(one, zero), (zero, one)].into_iter().enumerate() {
-        let mut state = State::new(x, v, 0.0);
+    for (j, probe) in layout.iter().enumerate() {
+        let mut state = State::new(zero, zero, 0.0);
+        *state.slot_mut(probe.slot) = VecN([1.0; L]);
         method.step(&force, &mut state, 1.0)?;
-        g[0][j] = state.x;
-        g[1][j] = state.v;
+        for (i, row) in layout.iter().enumerate() {
+            g[i][j] = *state.slot(row.slot);
+        }
     }
     Ok(g)
 }

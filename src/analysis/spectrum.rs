@@ -97,7 +97,8 @@ pub fn deciding_eigenvalues(g: &Amplification, omega: f64) -> Vec<Complex64> {
 pub fn classify_matrix(g: &Amplification, omega: f64, tol: f64) -> (Class, f64) {
     if omega == 0.0 {
         let roots = deflated_roots(g);
-        let rho = roots.iter().fold(0.0_f64, |r, (l, _)| r.max(l.norm()));
+        // ρ(G) counts the rigid-body root too: it is exactly 1.
+        let rho = roots.iter().fold(1.0_f64, |r, (l, _)| r.max(l.norm()));
         let stable = roots.iter().all(|(l, e)| l.norm() <= 1.0 + tol + e);
         let monotone = roots
             .iter()
@@ -310,7 +311,10 @@ pub const OMEGA_INFINITY: f64 = 1e8;
 pub fn rho_infinity<M: Integrator + ?Sized>(method: &M) -> f64 {
     amplification_matrix(method, OMEGA_INFINITY, 0.0).map_or(f64::NAN, |g| {
         let mut eig = eigenvalues_of(&g);
-        super::eigen::merge_clusters(&mut eig, g.max_abs().max(1.0));
+        // 2×2 roots come unmerged from the closed form.
+        if g.size() == 2 {
+            super::eigen::merge_clusters(&mut eig, 1.0);
+        }
         spectral_radius(&eig)
     })
 }

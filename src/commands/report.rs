@@ -4,13 +4,17 @@ use std::io::Write;
 
 use steplab::report::ReportOptions;
 
-use super::{Failure, all_if_empty};
+use super::Failure;
 use crate::cli::ReportArgs;
 
 pub fn run(a: ReportArgs, out: &mut impl Write) -> Result<(), Failure> {
     use std::io::IsTerminal;
     let options = ReportOptions {
-        methods: all_if_empty(a.method),
+        methods: if a.method.is_empty() {
+            steplab::method::Method::seed()
+        } else {
+            a.method
+        },
         omega_max: a.omega_max,
         delta_max: a.delta_max,
         resolution: a.resolution as usize,

@@ -122,13 +122,35 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
     let n = x.dim();
     let (jx, jv) = force.jacobians(x, v, t).ok_or(StepError::NoJacobian)?;
     let a2 = |i: usize, j: usize| (0..s).map(|k| a[i][k] * a[k][j]).sum::<f64>();
-    let matrix = Mat::<f64>::from_fn(s * n, s * n, |r, col| {
-        let (i, p) = (r / n, r % n);
-        let (j, q) = (col / n, col % n);
-        let identity = if r == col { 1.0 } else { 0.0 };
-        identity - dt * dt * a2(i, j) * jx[(p, q)] - dt * a[i][j] * jv[(p, q)]
-    });
-    let lu = matrix.partial_piv_lu();
+    // Diagonal Jacobians (independent components, the lanes of a sweep) give
+    // n independent s×s systems: solved one by one, so that a component's
+    // result does not depend on its neighbours, bit for bit.
+    let diagonal = (0..n).all(|p| (0..n).all(|q| p == q || (jx[(p, q)] == 0.0 && jv[(p, q)] == 0.0)));
+    let block = |p: usize, q: usize| {
+        Mat::<f64>::from_fn(s, s, |i, j| {
+            let identity = if i == j && p == q { 1.0 } else { 0.0 };
+            identity - dt * dt * a2(i, j) * jx[(p, q)] - dt * a[i][j] * jv[(p, q)]
+        })
+    };
+    let lus: Vec<_> = if diagonal {
+        (0..n).map(|p| block(p, p).partial_piv_lu()).collect()
+    } else {
+        let full = Mat::<f64>::from_fn(s * n, s * n, |r, col| block(r % n, col % n)[(r / n, col / n)]);
+        vec![full.partial_piv_lu()]
+    };
+    let solve = |rhs: &mut Mat<f64>| {
+        if diagonal {
+            for (p, lu) in lus.iter().enumerate() {
+                let mut part = Mat::<f64>::from_fn(s, 1, |i, _| rhs[(i * n + p, 0)]);
+                lu.solve_in_place(part.as_mut());
+                for i in 0..s {
+                    rhs[(i * n + p, 0)] = part[(i, 0)];
+                }
+            }
+        } else {
+            lus[0].solve_in_place(rhs.as_mut());
+        }
+    };
     let stage_values = |k: &[V]| -> (Vec<V>, Vec<V>) {
         let vs: Vec<V> = (0..s)
             .map(|i| {
@@ -159,7 +181,7 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
                 rhs[(i * n + p, 0)] = k[i].component(p) - f.component(p);
             }
         }
-        lu.solve_in_place(rhs.as_mut());
+        solve(&mut rhs);
         let (mut step, mut size) = (0.0_f64, 0.0_f64);
         for (i, ki) in k.iter_mut().enumerate() {
             for p in 0..n {

@@ -313,7 +313,9 @@ impl Integrator for Tableau {
                 };
                 let guess = kv.last().cloned().unwrap_or_else(|| vi.zeros_like());
                 let end = stage.solve(force, guess)?;
-                (end.v, end.a)
+                // The unknown itself: a(X_i, V_i) re-evaluated would multiply
+                // the round-off of X_i by the stiffness.
+                (end.v, end.u)
             };
             kx.push(vi);
             kv.push(ki);

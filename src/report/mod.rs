@@ -7,6 +7,7 @@
 
 mod accuracy;
 mod chain_limit;
+mod compositions;
 mod damping;
 mod energy;
 mod family;
@@ -18,6 +19,7 @@ mod orbit_paths;
 mod phase_area;
 mod spectral_radius;
 mod stability_map;
+mod structural;
 mod studies;
 pub mod style;
 
@@ -38,7 +40,8 @@ use crate::method::Method;
 /// What the report covers.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ReportOptions {
-    /// Methods drawn (all built-in ones by default).
+    /// Methods drawn (the notes' methods, [`Method::seed`], by default); the
+    /// structural-dynamics and composition figures draw their own fixed sets.
     pub methods: Vec<Method>,
     /// Upper end of `Ω = Δt·√K` on the plots.
     pub omega_max: f64,
@@ -53,7 +56,7 @@ pub struct ReportOptions {
 impl Default for ReportOptions {
     fn default() -> Self {
         ReportOptions {
-            methods: Method::builtin(),
+            methods: Method::seed(),
             omega_max: 4.0,
             delta_max: 4.0,
             resolution: 400,
@@ -114,7 +117,7 @@ pub struct Figure {
 type Render = fn(&Context) -> style::Draw<Vec<Figure>>;
 
 /// Every figure kind, in index order.
-const KINDS: [Render; 12] = [
+const KINDS: [Render; 14] = [
     stability_map::figures,
     spectral_radius::figures,
     damping::figures,
@@ -123,9 +126,11 @@ const KINDS: [Render; 12] = [
     energy::figures,
     first_order::figures,
     newmark_plane::figures,
+    structural::figures,
     studies::figures,
     orbit_paths::figures,
     chain_limit::figures,
+    compositions::figures,
     fireworks::figures,
 ];
 

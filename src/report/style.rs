@@ -47,19 +47,31 @@ pub const PALETTE: [RGBColor; 12] = [
     RGBColor(128, 0, 0),
 ];
 
-/// The colour of a method: by its place among the built-in methods, so it is
-/// the same in every figure and every report; other methods after them.
+/// The colour of a method among those a figure draws (`all`): by its place
+/// among the built-in methods, so it is the same in every figure and every
+/// report, other methods after them; where two of `all` would then share a
+/// colour (more methods than the palette has), by its place in `all` instead.
 pub fn method_colour(method: &Method, all: &[Method]) -> RGBColor {
     let builtin = Method::builtin();
-    let index = builtin.iter().position(|m| m == method).unwrap_or_else(|| {
-        builtin.len()
-            + all
-                .iter()
-                .filter(|m| !builtin.contains(m))
-                .position(|m| m == method)
-                .unwrap_or(0)
-    });
-    PALETTE[index % PALETTE.len()]
+    let global = |method: &Method| {
+        builtin.iter().position(|m| m == method).unwrap_or_else(|| {
+            builtin.len()
+                + all
+                    .iter()
+                    .filter(|m| !builtin.contains(m))
+                    .position(|m| m == method)
+                    .unwrap_or(0)
+        }) % PALETTE.len()
+    };
+    let mut used: Vec<usize> = all.iter().map(global).collect();
+    used.sort_unstable();
+    let distinct = used.windows(2).all(|w| w[0] != w[1]);
+    let index = if distinct || all.len() > PALETTE.len() {
+        global(method)
+    } else {
+        all.iter().position(|m| m == method).unwrap_or(0)
+    };
+    PALETTE[index]
 }
 
 /// Dashed methods share a colour cycle with solid ones beyond the palette, and

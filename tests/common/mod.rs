@@ -46,3 +46,42 @@ pub fn newmark_rho(beta: f64, gamma: f64, omega: f64) -> f64 {
 pub fn symplectic_rho(omega: f64) -> f64 {
     rho_quadratic(2.0 - omega * omega, 1.0)
 }
+
+/// Solves `L·X = R` for small dense square `L` (Gaussian elimination with
+/// partial pivoting): the textbook way to get `G = L⁻¹R` of an implicit method
+/// from its defining linear equations, independently of the step code.
+pub fn solve_dense(l: &[Vec<f64>], r: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    let n = l.len();
+    let m = r[0].len();
+    let mut a: Vec<Vec<f64>> = (0..n)
+        .map(|i| l[i].iter().chain(&r[i]).copied().collect())
+        .collect();
+    for col in 0..n {
+        let pivot = (col..n)
+            .max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))
+            .unwrap();
+        a.swap(col, pivot);
+        for i in 0..n {
+            if i != col {
+                let f = a[i][col] / a[col][col];
+                for k in col..n + m {
+                    a[i][k] -= f * a[col][k];
+                }
+            }
+        }
+    }
+    (0..n)
+        .map(|i| (0..m).map(|j| a[i][n + j] / a[i][i]).collect())
+        .collect()
+}
+
+/// `A·B` for small dense matrices.
+pub fn mat_mul(a: &[Vec<f64>], b: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    (0..a.len())
+        .map(|i| {
+            (0..b[0].len())
+                .map(|j| (0..b.len()).map(|k| a[i][k] * b[k][j]).sum())
+                .collect()
+        })
+        .collect()
+}
