@@ -11,6 +11,12 @@
 //! [[expect]]
 //! method = "backward-euler"
 //! omega_stable = "unbounded"
+//! [[expect]]
+//! method = "generalized-alpha:rho=0.8"   # or "rk:my-tableau.toml" (relative to the spec)
+//! rho_infinity = 0.8                      # lim ρ(G(Ω, 0)) as Ω → ∞
+//! spectral_radius = { omega = 1.0, delta = 0.0, value = 0.98931 }
+//! order = 2                               # observed on the oscillator, ±0.1
+//! unconditionally_stable = true           # stable at every Ω and every δ (1e-4 to 1e8)
 //! ```
 
 use std::collections::BTreeMap;
@@ -20,13 +26,22 @@ use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
 use crate::analysis::{DEFAULT_MAX, DEFAULT_TOLERANCE, Limit};
-use crate::analysis::{LimitOptions, Limits, amplification_matrix, limits};
+use crate::analysis::{
+    Class, LimitOptions, Limits, amplification_matrix, classify_matrix, limits, one_step_map,
+    rho_infinity, spectral_radius_at,
+};
+use crate::scene::{BuiltinScene, Oscillator};
 use crate::method::{Integrator, Method};
 
 /// Default relative tolerance between an expected and a measured limit.
 pub const DEFAULT_CHECK_TOLERANCE: f64 = 1e-9;
 /// Ω samples (geometric over `[1e-3, max]`) at which `area_preserving` is tested.
 pub const AREA_SAMPLES: usize = 200;
+/// Samples (geometric over `[1e-4, 1e8]`) of Ω and of δ at which
+/// `unconditionally_stable` is tested.
+pub const UNCONDITIONAL_SAMPLES: usize = 240;
+/// How far an observed order may be from the expected one.
+pub const ORDER_TOLERANCE: f64 = 0.1;
 
 /// A spec file that cannot be used, located by file and line.
 #[derive(Clone, Debug, PartialEq)]
@@ -63,6 +78,19 @@ struct RawExpect {
     delta_stable: Option<Spanned<RawLimit>>,
     delta_monotone: Option<Spanned<RawLimit>>,
     area_preserving: Option<bool>,
+    rho_infinity: Option<Spanned<f64>>,
+    spectral_radius: Option<Spanned<RawPoint>>,
+    order: Option<Spanned<f64>>,
+    unconditionally_stable: Option<bool>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawPoint {
+    omega: f64,
+    #[serde(default)]
+    delta: f64,
+    value: f64,
 }
 
 #[derive(Deserialize)]
@@ -73,9 +101,22 @@ enum RawLimit {
 }
 
 /// A quantity an expectation can name.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Quantity {
+    /// `lim ρ(G(Ω, 0))` as Ω → ∞ ([`rho_infinity`]).
+    RhoInfinity,
+    /// `ρ(G(Ω, δ))` at one point.
+    SpectralRadius {
+        /// Ω.
+        omega: f64,
+        /// δ.
+        delta: f64,
+    },
+    /// The order observed by `converge` on the oscillator.
+    Order,
+    /// Stable at every Ω (δ = 0) and every δ (K = 0) of [`UNCONDITIONAL_SAMPLES`] values in `[1e-4, 1e8]`.
+    UnconditionallyStable,
     /// [`Limits::omega_stable`].
     OmegaStable,
     /// [`Limits::delta_stable`].
@@ -94,6 +135,10 @@ impl Quantity {
             Quantity::DeltaStable => "delta_stable",
             Quantity::DeltaMonotone => "delta_monotone",
             Quantity::AreaPreserving => "area_preserving",
+            Quantity::RhoInfinity => "rho_infinity",
+            Quantity::SpectralRadius { .. } => "spectral_radius",
+            Quantity::Order => "order",
+            Quantity::UnconditionallyStable => "unconditionally_stable",
         }
     }
 }
@@ -105,6 +150,8 @@ pub enum Expected {
     Limit(Limit),
     /// A property that holds or not.
     Holds(bool),
+    /// A number (ρ∞, ρ at a point, an order).
+    Value(f64),
 }
 
 /// One expectation: a method, a quantity, a value.
@@ -137,7 +184,26 @@ fn line_of(text: &str, offset: usize) -> usize {
         + 1
 }
 
-/// Parses a spec; `file` only names the file in errors.
+/// A method named in a spec: a file method's path is taken relative to the
+/// spec's folder when it is relative and exists there.
+fn method_in_spec(spec: &str, file: &str) -> String {
+    for prefix in ["rk:", "partitioned:"] {
+        if let Some(path) = spec.strip_prefix(prefix) {
+            let path = std::path::Path::new(path.trim());
+            if let Some(dir) = std::path::Path::new(file).parent()
+                && path.is_relative()
+            {
+                let joined = dir.join(path);
+                if joined.exists() {
+                    return format!("{prefix}{}", joined.display());
+                }
+            }
+        }
+    }
+    spec.to_string()
+}
+
+/// Parses a spec; `file` names the file in errors and locates file methods.
 pub fn parse_spec(text: &str, file: &str) -> Result<CheckSpec, SpecFileError> {
     let at = |span: Option<std::ops::Range<usize>>, message: String| SpecFileError {
         location: match span {
@@ -172,9 +238,7 @@ pub fn parse_spec(text: &str, file: &str) -> Result<CheckSpec, SpecFileError> {
     }
     let mut expectations = Vec::new();
     for e in raw.expect {
-        let method: Method = e
-            .method
-            .get_ref()
+        let method: Method = method_in_spec(e.method.get_ref(), file)
             .parse()
             .map_err(|err| at(Some(e.method.span()), format!("key 'method': {err}")))?;
         let before = expectations.len();
@@ -203,18 +267,48 @@ pub fn parse_spec(text: &str, file: &str) -> Result<CheckSpec, SpecFileError> {
                 expected: Expected::Limit(limit),
             });
         }
-        if let Some(holds) = e.area_preserving {
+        let mut push = |quantity, expected| {
             expectations.push(Expectation {
-                method,
-                quantity: Quantity::AreaPreserving,
-                expected: Expected::Holds(holds),
-            });
+                method: method.clone(),
+                quantity,
+                expected,
+            })
+        };
+        if let Some(holds) = e.area_preserving {
+            push(Quantity::AreaPreserving, Expected::Holds(holds));
+        }
+        if let Some(holds) = e.unconditionally_stable {
+            push(Quantity::UnconditionallyStable, Expected::Holds(holds));
+        }
+        if let Some(r) = &e.rho_infinity {
+            let v = *r.get_ref();
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(at(Some(r.span()), "key 'rho_infinity': expected a number ≥ 0".into()));
+            }
+            push(Quantity::RhoInfinity, Expected::Value(v));
+        }
+        if let Some(p) = &e.spectral_radius {
+            let RawPoint { omega, delta, value } = *p.get_ref();
+            if !(omega.is_finite() && omega >= 0.0 && delta.is_finite() && delta >= 0.0 && value.is_finite()) {
+                return Err(at(
+                    Some(p.span()),
+                    "key 'spectral_radius': expected { omega = W, delta = D, value = X } with W, D ≥ 0".into(),
+                ));
+            }
+            push(Quantity::SpectralRadius { omega, delta }, Expected::Value(value));
+        }
+        if let Some(o) = &e.order {
+            let v = *o.get_ref();
+            if !(v.is_finite() && v > 0.0) {
+                return Err(at(Some(o.span()), "key 'order': expected a number > 0, e.g. order = 2".into()));
+            }
+            push(Quantity::Order, Expected::Value(v));
         }
         if expectations.len() == before {
             return Err(at(
                 Some(e.method.span()),
                 format!(
-                    "the expectation for '{}' checks nothing: add omega_stable, delta_stable, delta_monotone or area_preserving",
+                    "the expectation for '{}' checks nothing: add omega_stable, delta_stable, delta_monotone, area_preserving, rho_infinity, spectral_radius, order or unconditionally_stable",
                     e.method.get_ref()
                 ),
             ));
@@ -227,14 +321,15 @@ pub fn parse_spec(text: &str, file: &str) -> Result<CheckSpec, SpecFileError> {
     })
 }
 
-/// The largest `|det G(Ω, 0) − 1|` over [`AREA_SAMPLES`] Ω in `[1e-3, max]`,
+/// The largest `|det G(Ω, 0) − 1|` over [`AREA_SAMPLES`] Ω in `[1e-3, max]`
+/// (for a larger state, of its map on the observed `(x, v)`, [`one_step_map`]),
 /// relative to the round-off scale `max(1, |g₀₀g₁₁| + |g₀₁g₁₀|)` of the determinant.
 pub fn area_defect<M: Integrator + ?Sized>(method: &M, max: f64) -> f64 {
     let (lo, hi) = (1e-3_f64, max.max(1e-3));
     (0..AREA_SAMPLES)
         .map(|i| {
             let omega = lo * (hi / lo).powf(i as f64 / (AREA_SAMPLES - 1) as f64);
-            match amplification_matrix(method, omega, 0.0) {
+            match one_step_map(method, omega, 0.0) {
                 Ok(g) => {
                     let scale = (g[0][0] * g[1][1]).abs() + (g[0][1] * g[1][0]).abs();
                     ((g[0][0] * g[1][1] - g[0][1] * g[1][0]) - 1.0).abs() / scale.max(1.0)
@@ -254,9 +349,32 @@ pub enum Measured {
     Holds {
         /// Whether it holds within the tolerance.
         holds: bool,
-        /// The largest relative defect.
+        /// The largest relative defect (for `unconditionally_stable`: max ρ − 1).
         defect: f64,
     },
+    /// A number.
+    Value(f64),
+}
+
+/// Whether every one of [`UNCONDITIONAL_SAMPLES`] values of Ω (δ = 0) and of
+/// δ (K = 0) in `[1e-4, 1e8]` classifies as stable (the rule of `eig` and
+/// `limits`, round-off bounds included), and the largest `ρ − 1` seen
+/// (infinite when a step fails).
+pub fn unconditionally_stable<M: Integrator + ?Sized>(method: &M, tol: f64) -> (bool, f64) {
+    let (lo, hi) = (1e-4_f64, 1e8_f64);
+    (0..UNCONDITIONAL_SAMPLES)
+        .flat_map(|i| {
+            let s = lo * (hi / lo).powf(i as f64 / (UNCONDITIONAL_SAMPLES - 1) as f64);
+            [(s, 0.0), (0.0, s)]
+        })
+        .map(|(omega, delta)| match amplification_matrix(method, omega, delta) {
+            Ok(g) => {
+                let (class, rho) = classify_matrix(&g, omega, tol);
+                (class != Class::Unstable, if rho.is_nan() { f64::INFINITY } else { rho - 1.0 })
+            }
+            Err(_) => (false, f64::INFINITY),
+        })
+        .fold((true, f64::NEG_INFINITY), |(h, d), (hi, di)| (h && hi, d.max(di)))
 }
 
 /// One checked expectation.
@@ -300,10 +418,32 @@ pub fn run(spec: &CheckSpec) -> Vec<Outcome> {
                         limits_agree(expected, measured, spec.tolerance),
                     )
                 }
+                Expected::Holds(expected) if e.quantity == Quantity::UnconditionallyStable => {
+                    let (holds, defect) = unconditionally_stable(&e.method, spec.options.tolerance);
+                    (Measured::Holds { holds, defect }, holds == expected)
+                }
                 Expected::Holds(expected) => {
                     let defect = area_defect(&e.method, spec.options.max);
                     let holds = defect <= spec.tolerance;
                     (Measured::Holds { holds, defect }, holds == expected)
+                }
+                Expected::Value(expected) => {
+                    let measured = match e.quantity {
+                        Quantity::RhoInfinity => rho_infinity(&e.method),
+                        Quantity::SpectralRadius { omega, delta } => {
+                            spectral_radius_at(&e.method, omega, delta)
+                        }
+                        _ => BuiltinScene::Oscillator(Oscillator::new(1.0, 0.0))
+                            .convergence(&e.method)
+                            .order
+                            .unwrap_or(f64::INFINITY),
+                    };
+                    let pass = if e.quantity == Quantity::Order {
+                        (measured - expected).abs() <= ORDER_TOLERANCE
+                    } else {
+                        (measured - expected).abs() <= spec.tolerance * expected.abs().max(1.0)
+                    };
+                    (Measured::Value(measured), pass)
                 }
             };
             Outcome {

@@ -4,7 +4,7 @@ use std::fs;
 use std::io::Write;
 
 use serde_json::json;
-use steplab::check::{self, Expected, Measured, Outcome};
+use steplab::check::{self, Expected, Measured, Outcome, Quantity};
 
 use super::Failure;
 use crate::cli::{CheckArgs, Format};
@@ -14,12 +14,17 @@ fn expected_text(e: &Expected) -> String {
     match e {
         Expected::Limit(l) => limit(*l),
         Expected::Holds(h) => h.to_string(),
+        Expected::Value(v) => num(*v),
     }
 }
 
-fn measured_text(m: &Measured) -> String {
+fn measured_text(m: &Measured, quantity: Quantity) -> String {
     match m {
         Measured::Limit(l) => limit(*l),
+        Measured::Value(v) => num(*v),
+        Measured::Holds { holds, defect } if quantity == Quantity::UnconditionallyStable => {
+            format!("{holds} (max ρ − 1 = {})", num(*defect))
+        }
         Measured::Holds { holds, defect } => {
             format!("{holds} (max |det G − 1| = {})", num(*defect))
         }
@@ -41,6 +46,7 @@ pub fn run(a: CheckArgs, out: &mut impl Write) -> Result<u8, Failure> {
                 .map(|o| {
                     let value = |m: &Measured| match m {
                         Measured::Limit(l) => json!(l.value()),
+                        Measured::Value(v) => json!(v),
                         Measured::Holds { holds, defect } => {
                             json!({"holds": holds, "defect": defect})
                         }
@@ -51,6 +57,7 @@ pub fn run(a: CheckArgs, out: &mut impl Write) -> Result<u8, Failure> {
                         "expected": match o.expectation.expected {
                             Expected::Limit(l) => json!(l.value()),
                             Expected::Holds(h) => json!(h),
+                            Expected::Value(v) => json!(v),
                         },
                         "measured": value(&o.measured),
                         "pass": o.pass,
@@ -69,7 +76,7 @@ pub fn run(a: CheckArgs, out: &mut impl Write) -> Result<u8, Failure> {
                     o.expectation.method.name(),
                     o.expectation.quantity.key().into(),
                     expected_text(&o.expectation.expected),
-                    measured_text(&o.measured),
+                    measured_text(&o.measured, o.expectation.quantity),
                     if o.pass { "ok" } else { "FAIL" }.into(),
                 ]);
             }
