@@ -55,6 +55,9 @@ pub enum Command {
     /// A parameterised family across its parameter: ρ∞, omega_stable, and
     /// period error and damping ratio at one Ω (e.g. `family generalized-alpha
     /// --rho 0:1`, `family newmark --beta 0:0.5 --gamma 0.5:0.6`).
+    ///
+    /// ρ∞ = lim ρ(G(Ω, 0)) as Ω → ∞, evaluated at Ω = 1e8 with coalescing
+    /// eigenvalues merged; "-" for members that are not stable there.
     Family(FamilyArgs),
     /// Run a method on a scene (projectile, oscillator, damped, orbit, chain,
     /// fireworks) with the same step code the analysis uses.

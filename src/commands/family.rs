@@ -17,8 +17,9 @@ pub struct Member {
     pub method: String,
     /// Parameter name and value, in the family's order.
     pub parameters: Vec<(&'static str, f64)>,
-    /// `lim ρ(G(Ω, 0))` as Ω → ∞ (see `steplab::analysis::rho_infinity`).
-    pub rho_infinity: f64,
+    /// `lim ρ(G(Ω, 0))` as Ω → ∞ (see `steplab::analysis::rho_infinity`);
+    /// `None` for a conditionally stable member, which is unstable there.
+    pub rho_infinity: Option<f64>,
     /// Largest stable Ω on the undamped oscillator.
     pub omega_stable: Limit,
     /// Period error at the chosen Ω.
@@ -101,11 +102,12 @@ pub fn run(a: FamilyArgs, out: &mut impl Write) -> Result<(), Failure> {
         let s = spectrum(&method, a.omega, 0.0).map_err(|e| {
             Failure::input(format!("{spec} cannot step at Ω = {}: {e}", num(a.omega)))
         })?;
+        let omega_stable = omega_stable(&method, &options);
         members.push(Member {
             method: method.name(),
             parameters,
-            rho_infinity: rho_infinity(&method),
-            omega_stable: omega_stable(&method, &options),
+            rho_infinity: (omega_stable == Limit::Unbounded).then(|| rho_infinity(&method)),
+            omega_stable,
             period_error: s.period_error,
             damping_ratio: s.damping_ratio,
         });
@@ -130,7 +132,11 @@ pub fn run(a: FamilyArgs, out: &mut impl Write) -> Result<(), Failure> {
     let mut t = Table::new(header);
     for m in &members {
         let mut row: Vec<String> = m.parameters.iter().map(|(_, v)| cell(*v)).collect();
-        row.push(cell(m.rho_infinity));
+        row.push(match m.rho_infinity {
+            Some(r) => cell(r),
+            None if csv => String::new(),
+            None => "-".into(),
+        });
         row.push(limit(m.omega_stable));
         row.push(if csv {
             m.period_error.map_or_else(String::new, exact)
@@ -152,7 +158,7 @@ fn members_for_svg(members: &[Member]) -> Vec<steplab::report::FamilyPoint> {
         .iter()
         .map(|m| steplab::report::FamilyPoint {
             parameters: m.parameters.clone(),
-            rho_infinity: m.rho_infinity,
+            rho_infinity: m.rho_infinity.unwrap_or(f64::NAN),
             omega_stable: m.omega_stable.value(),
             period_error: m.period_error,
             damping_ratio: m.damping_ratio,

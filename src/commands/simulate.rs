@@ -3,6 +3,7 @@
 use std::io::Write;
 
 use serde_json::json;
+use steplab::method::Integrator;
 use steplab::scene::{
     BuiltinScene, Chain, Fireworks, FireworksOptions, Orbit, Oscillator, Projectile,
 };
@@ -94,6 +95,13 @@ pub fn run(a: SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
             let mut value = serde_json::to_value(&r).map_err(|e| Failure::input(e.to_string()))?;
             value["scene"] = json!(scene.name());
             (rows, value)
+        }
+        SceneChoice::Fireworks(_) if a.method.layout() != steplab::method::XV => {
+            return Err(Failure::input(format!(
+                "--scene fireworks stores (x, v) per particle, and {} carries more ({}): choose a method on (x, v) from `steplab methods`",
+                a.method,
+                a.method.layout().iter().map(|c| c.name).collect::<Vec<_>>().join(", ")
+            )));
         }
         SceneChoice::Fireworks(options) => {
             let dt = a.dt.unwrap_or(0.01);

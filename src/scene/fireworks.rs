@@ -4,7 +4,9 @@
 //! their apex, feel gravity and linear air drag, age and die; everything from
 //! a fixed seed. Particles live in a structure of arrays and dead ones are
 //! compacted away (order kept, so runs are reproducible). Each particle is
-//! stepped by the method's own step on a 2D [`VecN`] state.
+//! stepped by the method's own step on a 2D [`VecN`] state. Only `(x, v)` is
+//! stored per particle, so methods that carry more (the α family, BDF2,
+//! Störmer's `x_{n−1}`) are for the other scenes; the command line refuses them here.
 
 use rayon::prelude::*;
 use serde::Serialize;
