@@ -137,7 +137,8 @@ pub fn figures(_ctx: &Context) -> Draw<Vec<Figure>> {
             file: "structural-period-elongation.svg".into(),
             title: "Structural dynamics: period elongation".into(),
             caption: "Relative period error Ω/θ − 1 of the principal eigenvalue pair: every second-order method \
-                      lengthens the period like (Δt/T)²; Wilson-θ and BDF2 most, Bathe least."
+                      lengthens the period like (Δt/T)²; generalized-α with ρ∞ = 0 and BDF2 most, Bathe least (at Δt/T = 0.1 \
+                      under 2 %, half of average acceleration's)."
                 .into(),
             svg: period_svg,
         },
@@ -146,7 +147,8 @@ pub fn figures(_ctx: &Context) -> Draw<Vec<Figure>> {
             title: "Structural dynamics: algorithmic damping".into(),
             caption: "Numerical damping ratio −ln ρ/θ of the principal pair (the exact motion has none): the price each \
                       method pays at resolved frequencies for damping the unresolved ones. Average acceleration pays none \
-                      and damps nothing; generalized-α damps less at low Δt/T than HHT or WBZ for the same ρ∞."
+                      and damps nothing; generalized-α with ρ∞ = 0.8 damps resolved modes more than ten times less (at Δt/T = 0.1) than HHT and WBZ \
+                      with α = −0.1 (ρ∞ = 0.82), the point of its design; Bathe damps little there although its ρ∞ is 0."
                 .into(),
             svg: damping_svg,
         },
