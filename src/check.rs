@@ -25,13 +25,13 @@ use std::fmt;
 use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
-use crate::analysis::{DEFAULT_MAX, DEFAULT_TOLERANCE, Limit};
 use crate::analysis::{
     Class, LimitOptions, Limits, amplification_matrix, classify_matrix, limits, one_step_map,
     rho_infinity, spectral_radius_at,
 };
-use crate::scene::{BuiltinScene, Oscillator};
+use crate::analysis::{DEFAULT_MAX, DEFAULT_TOLERANCE, Limit};
 use crate::method::{Integrator, Method};
+use crate::scene::{BuiltinScene, Oscillator};
 
 /// Default relative tolerance between an expected and a measured limit.
 pub const DEFAULT_CHECK_TOLERANCE: f64 = 1e-9;
@@ -283,24 +283,42 @@ pub fn parse_spec(text: &str, file: &str) -> Result<CheckSpec, SpecFileError> {
         if let Some(r) = &e.rho_infinity {
             let v = *r.get_ref();
             if !(v.is_finite() && v >= 0.0) {
-                return Err(at(Some(r.span()), "key 'rho_infinity': expected a number ≥ 0".into()));
+                return Err(at(
+                    Some(r.span()),
+                    "key 'rho_infinity': expected a number ≥ 0".into(),
+                ));
             }
             push(Quantity::RhoInfinity, Expected::Value(v));
         }
         if let Some(p) = &e.spectral_radius {
-            let RawPoint { omega, delta, value } = *p.get_ref();
-            if !(omega.is_finite() && omega >= 0.0 && delta.is_finite() && delta >= 0.0 && value.is_finite()) {
+            let RawPoint {
+                omega,
+                delta,
+                value,
+            } = *p.get_ref();
+            if !(omega.is_finite()
+                && omega >= 0.0
+                && delta.is_finite()
+                && delta >= 0.0
+                && value.is_finite())
+            {
                 return Err(at(
                     Some(p.span()),
                     "key 'spectral_radius': expected { omega = W, delta = D, value = X } with W, D ≥ 0".into(),
                 ));
             }
-            push(Quantity::SpectralRadius { omega, delta }, Expected::Value(value));
+            push(
+                Quantity::SpectralRadius { omega, delta },
+                Expected::Value(value),
+            );
         }
         if let Some(o) = &e.order {
             let v = *o.get_ref();
             if !(v.is_finite() && v > 0.0) {
-                return Err(at(Some(o.span()), "key 'order': expected a number > 0, e.g. order = 2".into()));
+                return Err(at(
+                    Some(o.span()),
+                    "key 'order': expected a number > 0, e.g. order = 2".into(),
+                ));
             }
             push(Quantity::Order, Expected::Value(v));
         }
@@ -367,14 +385,25 @@ pub fn unconditionally_stable<M: Integrator + ?Sized>(method: &M, tol: f64) -> (
             let s = lo * (hi / lo).powf(i as f64 / (UNCONDITIONAL_SAMPLES - 1) as f64);
             [(s, 0.0), (0.0, s)]
         })
-        .map(|(omega, delta)| match amplification_matrix(method, omega, delta) {
-            Ok(g) => {
-                let (class, rho) = classify_matrix(&g, omega, tol);
-                (class != Class::Unstable, if rho.is_nan() { f64::INFINITY } else { rho - 1.0 })
-            }
-            Err(_) => (false, f64::INFINITY),
+        .map(
+            |(omega, delta)| match amplification_matrix(method, omega, delta) {
+                Ok(g) => {
+                    let (class, rho) = classify_matrix(&g, omega, tol);
+                    (
+                        class != Class::Unstable,
+                        if rho.is_nan() {
+                            f64::INFINITY
+                        } else {
+                            rho - 1.0
+                        },
+                    )
+                }
+                Err(_) => (false, f64::INFINITY),
+            },
+        )
+        .fold((true, f64::NEG_INFINITY), |(h, d), (hi, di)| {
+            (h && hi, d.max(di))
         })
-        .fold((true, f64::NEG_INFINITY), |(h, d), (hi, di)| (h && hi, d.max(di)))
 }
 
 /// One checked expectation.

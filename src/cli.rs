@@ -371,9 +371,8 @@ fn parse_signed_range(text: &str) -> Result<(f64, f64), String> {
     let (a, b) = text
         .split_once(':')
         .ok_or_else(|| format!("'{text}' is not a range: write A:B, e.g. -1/3:0"))?;
-    let value = |t: &str| {
-        steplab::method::parse_value("the range's end", t).map_err(|e| e.to_string())
-    };
+    let value =
+        |t: &str| steplab::method::parse_value("the range's end", t).map_err(|e| e.to_string());
     let (a, b) = (value(a)?, value(b)?);
     if a > b {
         return Err(format!(

@@ -315,7 +315,10 @@ impl Force<f64> for LinearForce {
         Ok(r / m)
     }
     fn jacobians(&self, _x: &f64, _v: &f64, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
-        Some((Mat::from_fn(1, 1, |_, _| -self.k), Mat::from_fn(1, 1, |_, _| -self.d)))
+        Some((
+            Mat::from_fn(1, 1, |_, _| -self.k),
+            Mat::from_fn(1, 1, |_, _| -self.d),
+        ))
     }
     fn is_linear(&self) -> bool {
         true

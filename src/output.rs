@@ -46,7 +46,11 @@ impl Table {
             }
             s.trim_end().to_string()
         };
-        writeln!(out, "{}", line(self.headers.iter().map(String::as_str).collect()))?;
+        writeln!(
+            out,
+            "{}",
+            line(self.headers.iter().map(String::as_str).collect())
+        )?;
         for r in &self.rows {
             writeln!(out, "{}", line(r.iter().map(String::as_str).collect()))?;
         }

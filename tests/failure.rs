@@ -60,7 +60,10 @@ fn assert_grows_as_predicted(name: &str, e: &[f64], rho: f64) {
 
 fn rho_at(method: &Method, omega: f64, delta: f64) -> f64 {
     spectral_radius(&eigenvalues_2x2(
-        &amplification_matrix(method, omega, delta).unwrap().mat2().unwrap(),
+        &amplification_matrix(method, omega, delta)
+            .unwrap()
+            .mat2()
+            .unwrap(),
     ))
 }
 

@@ -88,7 +88,10 @@ fn generalized_alpha_reaches_rho_infinity_and_is_second_order_and_unconditionall
         );
         // ρ approaches ρ∞ from above, slowly (like Ω^(−2/3)).
         let at_1e4 = spectral_radius_at(&method, 1e4, 0.0);
-        assert!(at_1e4 >= r - 1e-9 && at_1e4 - r < 0.05, "ρ∞ = {r}: ρ(1e4) = {at_1e4}");
+        assert!(
+            at_1e4 >= r - 1e-9 && at_1e4 - r < 0.05,
+            "ρ∞ = {r}: ρ(1e4) = {at_1e4}"
+        );
         for k in 0..=80 {
             let w = 10f64.powf(-4.0 + 0.15 * k as f64);
             let rho = spectral_radius_at(&method, w, 0.0);
@@ -107,7 +110,10 @@ fn hht_and_wbz_rho_infinity_is_one_plus_a_over_one_minus_a() {
         for family in ["hht-alpha", "wbz-alpha"] {
             let method = m(&format!("{family}:alpha={a}"));
             let got = rho_infinity(&method);
-            assert!((got - expected).abs() < 1e-10, "{family} α = {a}: ρ∞ = {got}, theory {expected}");
+            assert!(
+                (got - expected).abs() < 1e-10,
+                "{family} α = {a}: ρ∞ = {got}, theory {expected}"
+            );
         }
     }
 }
@@ -115,15 +121,31 @@ fn hht_and_wbz_rho_infinity_is_one_plus_a_over_one_minus_a() {
 #[test]
 fn the_spurious_root_at_rest_is_minus_alpha_m_over_one_minus_alpha_m() {
     // At K = 0, δ = 0 the balance reads (1 − α_m)·a₊ + α_m·a = 0.
-    for spec in ["generalized-alpha:rho=0.8", "generalized-alpha:rho=0.2", "wbz-alpha:alpha=-0.2"] {
-        let Method::Alpha(alpha) = m(spec) else { unreachable!() };
+    for spec in [
+        "generalized-alpha:rho=0.8",
+        "generalized-alpha:rho=0.2",
+        "wbz-alpha:alpha=-0.2",
+    ] {
+        let Method::Alpha(alpha) = m(spec) else {
+            unreachable!()
+        };
         let s = spectrum(&m(spec), 0.0, 0.0).unwrap();
         let expected = -alpha.alpha_m / (1.0 - alpha.alpha_m);
         assert_eq!(s.spurious.len(), 1, "{spec}");
-        assert!((s.spurious[0].re - expected).abs() < 1e-14, "{spec}: {:?}", s.spurious);
+        assert!(
+            (s.spurious[0].re - expected).abs() < 1e-14,
+            "{spec}: {:?}",
+            s.spurious
+        );
     }
     // So δ_monotone is 0 exactly when α_m > 0, i.e. ρ∞ > 1/2: both sides.
-    let monotone = |r: f64| limits(&m(&format!("generalized-alpha:rho={r}")), &LimitOptions::default()).delta_monotone;
+    let monotone = |r: f64| {
+        limits(
+            &m(&format!("generalized-alpha:rho={r}")),
+            &LimitOptions::default(),
+        )
+        .delta_monotone
+    };
     assert_eq!(monotone(0.6), Limit::Finite(0.0));
     assert!(matches!(monotone(0.4), Limit::Finite(d) if d > 0.5));
 }
@@ -134,8 +156,16 @@ fn wilson_theta_is_unconditionally_stable_from_one_plus_root_three_over_two() {
     let threshold = (1.0 + 3f64.sqrt()) / 2.0;
     let below = m(&format!("wilson-theta:theta={}", threshold - 0.005));
     let above = m(&format!("wilson-theta:theta={}", threshold + 0.005));
-    assert!(rho_infinity(&below) > 1.0 + 1e-6, "θ below the threshold: ρ∞ = {}", rho_infinity(&below));
-    assert!(rho_infinity(&above) <= 1.0, "θ above: ρ∞ = {}", rho_infinity(&above));
+    assert!(
+        rho_infinity(&below) > 1.0 + 1e-6,
+        "θ below the threshold: ρ∞ = {}",
+        rho_infinity(&below)
+    );
+    assert!(
+        rho_infinity(&above) <= 1.0,
+        "θ above: ρ∞ = {}",
+        rho_infinity(&above)
+    );
     // θ = 1 is Newmark's linear acceleration method: Ω < 2√3.
     let l = limits(&m("wilson-theta:theta=1"), &LimitOptions::default());
     let w = l.omega_stable.value().unwrap();
@@ -166,7 +196,10 @@ fn bathe_g_equals_its_two_sub_steps_and_annihilates_stiff_modes() {
         assert_close_matrix("bathe", &got, &g, 1e-12);
     }
     assert!(rho_infinity(&m("bathe")) < 1e-8);
-    assert_eq!(limits(&m("bathe"), &LimitOptions::default()).omega_stable, Limit::Unbounded);
+    assert_eq!(
+        limits(&m("bathe"), &LimitOptions::default()).omega_stable,
+        Limit::Unbounded
+    );
 }
 
 #[test]
@@ -209,8 +242,14 @@ fn velocity_verlet_equals_central_difference_without_damping_only() {
     // Position Verlet and the adjoint symplectic Euler: v ← (1 − δ)v.
     for spec in ["position-verlet", "symplectic-euler-b"] {
         let l = limits(&m(spec), &LimitOptions::default());
-        assert!((l.delta_stable.value().unwrap() - 2.0).abs() < 1e-9, "{spec}");
-        assert!((l.delta_monotone.value().unwrap() - 1.0).abs() < 1e-9, "{spec}");
+        assert!(
+            (l.delta_stable.value().unwrap() - 2.0).abs() < 1e-9,
+            "{spec}"
+        );
+        assert!(
+            (l.delta_monotone.value().unwrap() - 1.0).abs() < 1e-9,
+            "{spec}"
+        );
     }
 }
 
@@ -221,7 +260,12 @@ fn stormer_two_step_limit_equals_leapfrogs_and_its_g_is_the_recurrence() {
     assert!((w - 2.0).abs() < 1e-11, "{w}");
     // x₊ = (2 − Ω²)x − x₋ on (x_n, x_{n−1}).
     let g = amplification_matrix(&m("stormer-verlet"), 1.3, 0.0).unwrap();
-    assert_close_matrix("stormer", &g.rows(), &[vec![2.0 - 1.69, -1.0], vec![1.0, 0.0]], 1e-15);
+    assert_close_matrix(
+        "stormer",
+        &g.rows(),
+        &[vec![2.0 - 1.69, -1.0], vec![1.0, 0.0]],
+        1e-15,
+    );
 }
 
 #[test]
@@ -232,7 +276,10 @@ fn gauss_methods_keep_modulus_one_up_to_omega_1e8() {
             let s = spectrum(&m(spec), w, 0.0).unwrap();
             for l in &s.eigenvalues {
                 let modulus = Complex64::new(l.re, l.im).norm();
-                assert!((modulus - 1.0).abs() < 1e-13, "{spec} at Ω = {w}: |λ| = {modulus}");
+                assert!(
+                    (modulus - 1.0).abs() < 1e-13,
+                    "{spec} at Ω = {w}: |λ| = {modulus}"
+                );
             }
         }
     }
@@ -263,7 +310,12 @@ fn splitting_matrix(drift: &[f64], kick: &[f64], w: f64) -> Vec<Vec<f64>> {
 #[test]
 fn fourth_order_compositions_have_their_matrix_products_limit() {
     let theta = 1.0 / (2.0 - 2f64.cbrt());
-    let fr_drift = [theta / 2.0, (1.0 - theta) / 2.0, (1.0 - theta) / 2.0, theta / 2.0];
+    let fr_drift = [
+        theta / 2.0,
+        (1.0 - theta) / 2.0,
+        (1.0 - theta) / 2.0,
+        theta / 2.0,
+    ];
     let fr_kick = [theta, 1.0 - 2.0 * theta, theta, 0.0];
     // |tr G| = 2 is where the pair leaves the unit circle: the first crossing.
     let half_trace = |w: f64| {
@@ -271,25 +323,48 @@ fn fourth_order_compositions_have_their_matrix_products_limit() {
         (g[0][0] + g[1][1]).abs() / 2.0 - 1.0
     };
     let expected = root(half_trace, 1.0, 1.6);
-    for spec in ["forest-ruth", "yoshida4", "partitioned:examples/methods/forest-ruth.toml"] {
-        let w = limits(&m(spec), &LimitOptions::default()).omega_stable.value().unwrap();
+    for spec in [
+        "forest-ruth",
+        "yoshida4",
+        "partitioned:examples/methods/forest-ruth.toml",
+    ] {
+        let w = limits(&m(spec), &LimitOptions::default())
+            .omega_stable
+            .value()
+            .unwrap();
         assert!((w - expected).abs() < 1e-10, "{spec}: {w} vs {expected}");
     }
-    let g = amplification_matrix(&m("forest-ruth"), 0.9, 0.0).unwrap().rows();
-    assert_close_matrix("forest-ruth", &g, &splitting_matrix(&fr_drift, &fr_kick, 0.9), 1e-14);
+    let g = amplification_matrix(&m("forest-ruth"), 0.9, 0.0)
+        .unwrap()
+        .rows();
+    assert_close_matrix(
+        "forest-ruth",
+        &g,
+        &splitting_matrix(&fr_drift, &fr_kick, 0.9),
+        1e-14,
+    );
 }
 
 #[test]
 fn tableau_files_reproduce_the_built_in_methods() {
     for (file, builtin) in [
         ("rk:examples/methods/rk4.toml", "rk4"),
-        ("rk:examples/methods/gauss-legendre-2.toml", "gauss-legendre-2"),
-        ("partitioned:examples/methods/forest-ruth.toml", "forest-ruth"),
+        (
+            "rk:examples/methods/gauss-legendre-2.toml",
+            "gauss-legendre-2",
+        ),
+        (
+            "partitioned:examples/methods/forest-ruth.toml",
+            "forest-ruth",
+        ),
     ] {
         for (w, d) in [(0.5, 0.0), (1.7, 0.3), (2.5, 2.0)] {
             let a = amplification_matrix(&m(file), w, d).unwrap();
             let b = amplification_matrix(&m(builtin), w, d).unwrap();
-            assert!(a.max_difference(&b) <= 1e-14 * b.max_abs().max(1.0), "{file} at ({w}, {d})");
+            assert!(
+                a.max_difference(&b) <= 1e-14 * b.max_abs().max(1.0),
+                "{file} at ({w}, {d})"
+            );
         }
     }
 }
@@ -311,10 +386,13 @@ fn dormand_prince_5_limit_is_where_its_stability_polynomial_leaves_the_circle() 
         (sum + z.powu(6) / 600.0).norm() - 1.0 - 1e-12
     };
     let expected = root(r, 0.9, 1.1);
-    let w = limits(&m("rk:examples/methods/dormand-prince-5.toml"), &LimitOptions::default())
-        .omega_stable
-        .value()
-        .unwrap();
+    let w = limits(
+        &m("rk:examples/methods/dormand-prince-5.toml"),
+        &LimitOptions::default(),
+    )
+    .omega_stable
+    .value()
+    .unwrap();
     assert!((w - expected).abs() < 1e-10 * expected, "{w} vs {expected}");
 }
 
@@ -341,7 +419,10 @@ fn observed_orders_of_the_new_methods_equal_the_theory() {
     ] {
         let c = scene.convergence(&m(spec));
         let observed = c.order.unwrap();
-        assert!((observed - order).abs() < 0.1, "{spec}: observed {observed}, theory {order}");
+        assert!(
+            (observed - order).abs() < 0.1,
+            "{spec}: observed {observed}, theory {order}"
+        );
     }
 }
 
@@ -353,12 +434,18 @@ fn file_methods_declare_what_their_conditions_give() {
         ("rk:examples/methods/dormand-prince-5.toml", 5),
         ("rk:examples/methods/gauss-legendre-2.toml", 4),
     ] {
-        let Method::Tableau(t) = m(file) else { panic!("{file}") };
+        let Method::Tableau(t) = m(file) else {
+            panic!("{file}")
+        };
         assert_eq!(t.order_from_conditions(), order, "{file}");
         assert_eq!(m(file).info().order, Some(order));
     }
-    let Method::Tableau(gl) = m("gauss-legendre-2") else { unreachable!() };
+    let Method::Tableau(gl) = m("gauss-legendre-2") else {
+        unreachable!()
+    };
     assert!(gl.is_symplectic());
-    let Method::Tableau(rk4) = m("rk:examples/methods/rk4.toml") else { unreachable!() };
+    let Method::Tableau(rk4) = m("rk:examples/methods/rk4.toml") else {
+        unreachable!()
+    };
     assert!(!rk4.is_symplectic());
 }

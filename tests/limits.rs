@@ -31,7 +31,10 @@ fn assert_limit(l: Limit, expected: f64, what: &str) {
 
 fn rho(method: &Method, omega: f64, delta: f64) -> f64 {
     spectral_radius(&eigenvalues_2x2(
-        &amplification_matrix(method, omega, delta).unwrap().mat2().unwrap(),
+        &amplification_matrix(method, omega, delta)
+            .unwrap()
+            .mat2()
+            .unwrap(),
     ))
 }
 
@@ -260,7 +263,10 @@ fn both_sides_of_every_finite_limit() {
         }
         if let Limit::Finite(0.0) = l.delta_monotone {
             // A spurious root that starts negative: no monotone δ at all.
-            assert!(!is_monotone(&method, 0.0, 1e-6, tol), "{name}: δ_monotone = 0");
+            assert!(
+                !is_monotone(&method, 0.0, 1e-6, tol),
+                "{name}: δ_monotone = 0"
+            );
         } else if let Limit::Finite(d) = l.delta_monotone {
             assert!(
                 is_monotone(&method, 0.0, d * (1.0 - 1e-6), tol),

@@ -104,9 +104,18 @@ fn newmark_quarter_half_is_the_trapezoidal_rule() {
         (0.0, 1.5),
         (50.0, 0.1),
     ] {
-        let g = amplification_matrix(&naa, omega, delta).unwrap().mat2().unwrap();
-        let t = amplification_matrix(&m("trapezoidal"), omega, delta).unwrap().mat2().unwrap();
-        let o = amplification_matrix(&other, omega, delta).unwrap().mat2().unwrap();
+        let g = amplification_matrix(&naa, omega, delta)
+            .unwrap()
+            .mat2()
+            .unwrap();
+        let t = amplification_matrix(&m("trapezoidal"), omega, delta)
+            .unwrap()
+            .mat2()
+            .unwrap();
+        let o = amplification_matrix(&other, omega, delta)
+            .unwrap()
+            .mat2()
+            .unwrap();
         let mut differs = false;
         for i in 0..2 {
             for j in 0..2 {
@@ -128,7 +137,10 @@ fn newmark_quarter_half_is_the_trapezoidal_rule() {
 fn symplectic_methods_preserve_area() {
     for spec in ["symplectic-euler", "leapfrog", "central-difference"] {
         for omega in [1e-8, 1e-3, 0.5, 1.0, 1.9, 2.0, 3.0, 100.0, 1e8] {
-            let g = amplification_matrix(&m(spec), omega, 0.0).unwrap().mat2().unwrap();
+            let g = amplification_matrix(&m(spec), omega, 0.0)
+                .unwrap()
+                .mat2()
+                .unwrap();
             // Round-off in det scales with the products formed.
             let scale = (g[0][0] * g[1][1]).abs() + (g[0][1] * g[1][0]).abs();
             assert!(
@@ -140,7 +152,10 @@ fn symplectic_methods_preserve_area() {
     }
     // With damping symplectic Euler contracts area by exactly 1 − δ per step.
     for delta in [0.1, 0.5, 1.5] {
-        let g = amplification_matrix(&m("symplectic-euler"), 0.7, delta).unwrap().mat2().unwrap();
+        let g = amplification_matrix(&m("symplectic-euler"), 0.7, delta)
+            .unwrap()
+            .mat2()
+            .unwrap();
         assert!((det2(&g) - (1.0 - delta)).abs() < 1e-15);
     }
 }
@@ -149,7 +164,14 @@ fn symplectic_methods_preserve_area() {
 fn non_symplectic_area_factors_in_closed_form() {
     for omega in [0.1, 1.0, 10.0] {
         let w2 = omega * omega;
-        let det = |s: &str| det2(&amplification_matrix(&m(s), omega, 0.0).unwrap().mat2().unwrap());
+        let det = |s: &str| {
+            det2(
+                &amplification_matrix(&m(s), omega, 0.0)
+                    .unwrap()
+                    .mat2()
+                    .unwrap(),
+            )
+        };
         // FE: det(I + A) = 1 + Ω² (area grows); BE: 1/(1 + Ω²) (shrinks); trapezoidal: 1.
         assert!(relative_eq!(
             det("forward-euler"),
@@ -235,7 +257,10 @@ fn consistent_methods_converge_to_the_exact_propagator() {
     ] {
         let err = |omega: f64| {
             step_error(
-                &amplification_matrix(&m(spec), omega, 0.0).unwrap().mat2().unwrap(),
+                &amplification_matrix(&m(spec), omega, 0.0)
+                    .unwrap()
+                    .mat2()
+                    .unwrap(),
                 omega,
                 0.0,
             )
@@ -282,7 +307,12 @@ fn coupled_path_through_faer_agrees_with_the_scalar_closed_form() {
     for spec in ["rk4", "trapezoidal", "leapfrog", "fox-goodwin"] {
         let g6 = amplification_matrix_n(&m(spec), &force, &DVector::zeros(3), 1.0).unwrap();
         let mut big = eigenvalues(&g6).unwrap();
-        let small = eigenvalues_2x2(&amplification_matrix(&m(spec), 1.3, 0.4).unwrap().mat2().unwrap());
+        let small = eigenvalues_2x2(
+            &amplification_matrix(&m(spec), 1.3, 0.4)
+                .unwrap()
+                .mat2()
+                .unwrap(),
+        );
         big.sort_by(|a, b| a.im.total_cmp(&b.im));
         for (k, l) in big.iter().enumerate() {
             let expected = if k < 3 { small[1] } else { small[0] };

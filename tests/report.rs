@@ -248,10 +248,18 @@ fn the_structural_chart_ends_at_each_methods_rho_infinity() {
     // The dots at Δt/T = 100 are ρ∞ from the analysis; the curve's last point
     // is ρ at Δt/T = 100 and lies within 0.05 of it (the α family converges like Ω^(−2/3)).
     use steplab::analysis::{rho_infinity, spectral_radius_at};
-    for spec in ["generalized-alpha:rho=0.5", "hht-alpha:alpha=-0.1", "bathe", "bdf2"] {
+    for spec in [
+        "generalized-alpha:rho=0.5",
+        "hht-alpha:alpha=-0.1",
+        "bathe",
+        "bdf2",
+    ] {
         let m: Method = spec.parse().unwrap();
         let at_edge = spectral_radius_at(&m, std::f64::consts::TAU * 100.0, 0.0);
-        assert!((at_edge - rho_infinity(&m)).abs() < 0.05, "{spec}: {at_edge}");
+        assert!(
+            (at_edge - rho_infinity(&m)).abs() < 0.05,
+            "{spec}: {at_edge}"
+        );
     }
     assert!(report().contains_key("structural-spectral-radius.svg"));
 }
@@ -259,12 +267,19 @@ fn the_structural_chart_ends_at_each_methods_rho_infinity() {
 #[test]
 fn a_file_method_gets_its_own_figures() {
     let options = ReportOptions {
-        methods: vec!["rk:examples/methods/ralston3.toml".parse().unwrap(), "rk4".parse().unwrap()],
+        methods: vec![
+            "rk:examples/methods/ralston3.toml".parse().unwrap(),
+            "rk4".parse().unwrap(),
+        ],
         resolution: 40,
         ..ReportOptions::default()
     };
     let files: BTreeMap<String, String> = render(options, &|| {}).unwrap().into_iter().collect();
-    assert!(files.contains_key("stability-ralston3.svg"), "{:?}", files.keys());
+    assert!(
+        files.contains_key("stability-ralston3.svg"),
+        "{:?}",
+        files.keys()
+    );
     assert!(files["spectral-radius.svg"].contains("ralston3"));
     assert!(files["README.md"].contains("| ralston3 |"));
 }

@@ -259,7 +259,9 @@ pub fn characteristic_polynomial(g: &Amplification) -> Vec<f64> {
             }
             mk[i][i] += c[m - k + 1];
         }
-        let trace: f64 = (0..m).map(|i| (0..m).map(|l| g[i][l] * mk[l][i]).sum::<f64>()).sum();
+        let trace: f64 = (0..m)
+            .map(|i| (0..m).map(|l| g[i][l] * mk[l][i]).sum::<f64>())
+            .sum();
         c[m - k] = -trace / k as f64;
         prev = mk;
     }
@@ -273,7 +275,9 @@ pub fn polynomial_roots(c: &[f64]) -> Vec<Complex64> {
     match c.len() {
         0 => vec![],
         1 => vec![Complex64::new(-c[0], 0.0)],
-        2 => Eig2::new(&[[-c[1], -c[0]], [1.0, 0.0]]).eigenvalues().to_vec(),
+        2 => Eig2::new(&[[-c[1], -c[0]], [1.0, 0.0]])
+            .eigenvalues()
+            .to_vec(),
         n => {
             let companion = Mat::<f64>::from_fn(n, n, |i, j| {
                 if i == 0 {
@@ -284,7 +288,8 @@ pub fn polynomial_roots(c: &[f64]) -> Vec<Complex64> {
                     0.0
                 }
             });
-            let mut roots = eigenvalues(&companion).unwrap_or_else(|_| vec![Complex64::new(f64::NAN, 0.0); n]);
+            let mut roots =
+                eigenvalues(&companion).unwrap_or_else(|_| vec![Complex64::new(f64::NAN, 0.0); n]);
             let scale = c.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
             merge_clusters(&mut roots, scale);
             roots
@@ -312,7 +317,7 @@ pub fn deflated_roots(g: &Amplification) -> Vec<(Complex64, f64)> {
     let mut q = vec![0.0; m];
     let mut carry = 1.0;
     for k in (1..m).rev() {
-        carry = p[k] + carry;
+        carry += p[k];
         q[k - 1] = carry;
     }
     let q = &q[..m - 1];

@@ -1,7 +1,7 @@
 //! The exact solution of the linear test equation, for comparison.
 
 use super::linearise::{Mat2, amplification_matrix};
-use crate::method::Integrator;
+use crate::method::{Integrator, XV};
 use crate::model::{LinearForce, StepError};
 
 /// The exact one-step propagator `e^{A·Δt}` of `x'' = −K·x − D·v` in terms of
@@ -61,7 +61,8 @@ pub fn step_error(g: &Mat2, omega: f64, delta: f64) -> f64 {
 }
 
 /// The map `(x₀, v₀) ↦ (x₁, v₁)` of one step from consistent start data, in
-/// `(x, v)`: `G` itself for a method on `(x, v)`; for a larger state, the
+/// `(x, v)`: `G` itself for a method on `(x, v)`; for any other state (larger,
+/// or Störmer's `(x_n, x_{n−1})`), the
 /// method's start (which fills the carried acceleration or history from
 /// `(x₀, v₀)`), one step, and the read-back of `(x, v)`, with Δt = 1 on
 /// `a = −Ω²x − δv`. What [`step_error`] compares with `e^{AΔt}`.
@@ -71,7 +72,9 @@ pub fn one_step_map<M: Integrator + ?Sized>(
     delta: f64,
 ) -> Result<Mat2, StepError> {
     let g = amplification_matrix(method, omega, delta)?;
-    if let Some(m) = g.mat2() {
+    if method.layout() == XV
+        && let Some(m) = g.mat2()
+    {
         return Ok(m);
     }
     let force = LinearForce::spring(omega * omega, delta);

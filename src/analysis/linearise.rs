@@ -86,11 +86,15 @@ impl Amplification {
         fn det_of(m: &[[f64; MAX_STATE]; MAX_STATE], rows: &[usize], cols: &[usize]) -> f64 {
             match rows.len() {
                 1 => m[rows[0]][cols[0]],
-                2 => m[rows[0]][cols[0]] * m[rows[1]][cols[1]] - m[rows[0]][cols[1]] * m[rows[1]][cols[0]],
+                2 => {
+                    m[rows[0]][cols[0]] * m[rows[1]][cols[1]]
+                        - m[rows[0]][cols[1]] * m[rows[1]][cols[0]]
+                }
                 _ => {
                     let (sub_rows, mut total) = (&rows[1..], 0.0);
                     for (k, &c) in cols.iter().enumerate() {
-                        let sub_cols: Vec<usize> = cols.iter().copied().filter(|&x| x != c).collect();
+                        let sub_cols: Vec<usize> =
+                            cols.iter().copied().filter(|&x| x != c).collect();
                         let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
                         total += sign * m[rows[0]][c] * det_of(m, sub_rows, &sub_cols);
                     }

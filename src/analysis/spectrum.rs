@@ -132,7 +132,11 @@ pub fn exact_eigenvalues(omega: f64, delta: f64) -> [Complex64; 2] {
 /// Splits eigenvalues into the principal pair (the two closest, as a pair, to
 /// the exact `e^{λΔt}`: the pair that tends to `e^{±iΩ}` as Ω → 0) and the
 /// spurious rest. Returns `(principal, spurious)`.
-pub fn principal_pair(eigenvalues: &[Complex64], omega: f64, delta: f64) -> ([Complex64; 2], Vec<Complex64>) {
+pub fn principal_pair(
+    eigenvalues: &[Complex64],
+    omega: f64,
+    delta: f64,
+) -> ([Complex64; 2], Vec<Complex64>) {
     let exact = exact_eigenvalues(omega, delta);
     let n = eigenvalues.len();
     if n <= 2 {

@@ -162,7 +162,12 @@ fn classify_lanes<M: Integrator + ?Sized>(
         } else {
             // Overflowed squares (|λ| > 1e154) or NaN: the careful path.
             let m: Mat2 = [[g[0][0].0[l], g[0][1].0[l]], [g[1][0].0[l], g[1][1].0[l]]];
-            point_of(&Amplification::from_rows(&[&m[0], &m[1]]), omega[l], delta[l], tol)
+            point_of(
+                &Amplification::from_rows(&[&m[0], &m[1]]),
+                omega[l],
+                delta[l],
+                tol,
+            )
         };
     }
 }

@@ -78,4 +78,3 @@ pub fn run(a: AdviseArgs, out: &mut impl Write) -> Result<(), Failure> {
     }
     Ok(())
 }
-

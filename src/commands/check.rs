@@ -97,4 +97,3 @@ pub fn run(a: CheckArgs, out: &mut impl Write) -> Result<u8, Failure> {
     }
     Ok(if failed > 0 { 1 } else { 0 })
 }
-

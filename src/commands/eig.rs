@@ -72,7 +72,12 @@ pub fn run(a: EigArgs, out: &mut impl Write) -> Result<(), Failure> {
             let matrix = s
                 .matrix
                 .iter()
-                .map(|r| format!("[{}]", r.iter().map(|g| num(*g)).collect::<Vec<_>>().join(", ")))
+                .map(|r| {
+                    format!(
+                        "[{}]",
+                        r.iter().map(|g| num(*g)).collect::<Vec<_>>().join(", ")
+                    )
+                })
                 .collect::<Vec<_>>()
                 .join(", ");
             let principal = &s.eigenvalues[..2.min(s.eigenvalues.len())];

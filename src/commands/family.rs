@@ -3,7 +3,7 @@
 use std::io::Write;
 
 use serde::Serialize;
-use steplab::analysis::{LimitOptions, Limit, omega_stable, rho_infinity, spectrum};
+use steplab::analysis::{Limit, LimitOptions, omega_stable, rho_infinity, spectrum};
 use steplab::method::{FAMILY_PARAMETERS, Method};
 
 use super::{Failure, write_svg, write_table_or_csv};
@@ -54,7 +54,10 @@ fn grid(a: &FamilyArgs) -> Result<Vec<(&'static str, Vec<f64>)>, Failure> {
                 .iter()
                 .find(|f| f.0 == family)
                 .expect("clap restricts the family");
-            (vec![*key], vec![(*lo, if hi.is_finite() { *hi } else { 2.0 })])
+            (
+                vec![*key],
+                vec![(*lo, if hi.is_finite() { *hi } else { 2.0 })],
+            )
         }
     };
     for (key, value) in given {
@@ -62,7 +65,10 @@ fn grid(a: &FamilyArgs) -> Result<Vec<(&'static str, Vec<f64>)>, Failure> {
             return Err(Failure::input(format!(
                 "--{key} is not a parameter of {}: give {}",
                 a.family,
-                keys.iter().map(|k| format!("--{k}")).collect::<Vec<_>>().join(" and ")
+                keys.iter()
+                    .map(|k| format!("--{k}"))
+                    .collect::<Vec<_>>()
+                    .join(" and ")
             )));
         }
     }
@@ -125,9 +131,14 @@ pub fn run(a: FamilyArgs, out: &mut impl Write) -> Result<(), Failure> {
     let keys: Vec<&str> = axes.iter().map(|(k, _)| *k).collect();
     let mut header: Vec<String> = keys.iter().map(|k| k.to_string()).collect();
     header.extend(
-        ["rho_infinity", "omega_stable", "period_error", "damping_ratio"]
-            .iter()
-            .map(|s| s.to_string()),
+        [
+            "rho_infinity",
+            "omega_stable",
+            "period_error",
+            "damping_ratio",
+        ]
+        .iter()
+        .map(|s| s.to_string()),
     );
     let mut t = Table::new(header);
     for m in &members {

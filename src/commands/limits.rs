@@ -44,4 +44,3 @@ pub fn run(a: LimitsArgs, out: &mut impl Write) -> Result<(), Failure> {
     };
     limits_table(&all_if_empty(a.method), &options, a.format, out)
 }
-

@@ -66,8 +66,11 @@ pub fn run(command: Command) -> Result<u8, Failure> {
     }
 }
 
-
-pub(crate) fn write_table_or_csv(table: &Table, format: Format, out: &mut impl Write) -> io::Result<()> {
+pub(crate) fn write_table_or_csv(
+    table: &Table,
+    format: Format,
+    out: &mut impl Write,
+) -> io::Result<()> {
     match format {
         Format::Csv => table.write_csv(out),
         _ => table.write_table(out),
@@ -102,4 +105,3 @@ pub(crate) fn write_svg(path: &std::path::Path, svg: &str) -> Result<(), Failure
         ))
     })
 }
-

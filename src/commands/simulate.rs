@@ -100,7 +100,12 @@ pub fn run(a: SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
             return Err(Failure::input(format!(
                 "--scene fireworks stores (x, v) per particle, and {} carries more ({}): choose a method on (x, v) from `steplab methods`",
                 a.method,
-                a.method.layout().iter().map(|c| c.name).collect::<Vec<_>>().join(", ")
+                a.method
+                    .layout()
+                    .iter()
+                    .map(|c| c.name)
+                    .collect::<Vec<_>>()
+                    .join(", ")
             )));
         }
         SceneChoice::Fireworks(options) => {
@@ -168,4 +173,3 @@ pub fn run(a: SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
     }
     Ok(())
 }
-

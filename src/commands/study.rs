@@ -86,4 +86,3 @@ pub fn converge(a: StudyArgs, out: &mut impl Write) -> Result<(), Failure> {
     }
     Ok(write_table_or_csv(&t, a.format, out)?)
 }
-

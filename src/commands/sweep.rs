@@ -116,4 +116,3 @@ pub fn run(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
     }
     Ok(())
 }
-

@@ -141,7 +141,9 @@ impl Integrator for Alpha {
                 format!("generalized-alpha:rho={rho_infinity}"),
                 "Chung–Hulbert generalized-α",
             ),
-            AlphaKind::Hht { alpha } => (format!("hht-alpha:alpha={alpha}"), "Hilber–Hughes–Taylor α"),
+            AlphaKind::Hht { alpha } => {
+                (format!("hht-alpha:alpha={alpha}"), "Hilber–Hughes–Taylor α")
+            }
             AlphaKind::Wbz { alpha } => (
                 format!("wbz-alpha:alpha={alpha}"),
                 "Wood–Bossak–Zienkiewicz α",

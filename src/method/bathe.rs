@@ -44,11 +44,15 @@ impl Integrator for Bathe {
         Trapezoidal.step(force, state, 0.5 * dt)?;
         let third = dt / 3.0;
         let stage = ImplicitStage {
-            x_hat: &x.zeros_like().plus(&[(4.0 / 3.0, &state.x), (-1.0 / 3.0, &x)]),
+            x_hat: &x
+                .zeros_like()
+                .plus(&[(4.0 / 3.0, &state.x), (-1.0 / 3.0, &x)]),
             cx: third,
             v_hat: &v.zeros_like(),
             cv: 1.0,
-            b: &v.zeros_like().plus(&[(4.0 / 3.0, &state.v), (-1.0 / 3.0, &v)]),
+            b: &v
+                .zeros_like()
+                .plus(&[(4.0 / 3.0, &state.v), (-1.0 / 3.0, &v)]),
             s: third,
             t: t + dt,
         };

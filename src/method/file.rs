@@ -72,8 +72,7 @@ fn list(path: &str, table: &Table, key: &str) -> Result<Option<Vec<f64>>, SpecEr
 }
 
 fn required(path: &str, table: &Table, key: &str) -> Result<Vec<f64>, SpecError> {
-    list(path, table, key)?
-        .ok_or_else(|| SpecError(format!("{path}: key '{key}' is missing")))
+    list(path, table, key)?.ok_or_else(|| SpecError(format!("{path}: key '{key}' is missing")))
 }
 
 fn name_and_order(

@@ -563,7 +563,11 @@ fn newmark_from(spec: &str, params: &str) -> Result<Method, SpecError> {
 }
 
 /// A one-parameter family member, its parameter checked against [`FAMILY_PARAMETERS`].
-fn family_member(spec: &str, family: &str, params: Option<&str>) -> Option<Result<Method, SpecError>> {
+fn family_member(
+    spec: &str,
+    family: &str,
+    params: Option<&str>,
+) -> Option<Result<Method, SpecError>> {
     let (_, key, lo, hi, range) = FAMILY_PARAMETERS.iter().find(|f| f.0 == family)?;
     let build = || -> Result<Method, SpecError> {
         let params = params.ok_or_else(|| {
@@ -571,9 +575,8 @@ fn family_member(spec: &str, family: &str, params: Option<&str>) -> Option<Resul
                 "method '{family}' needs its parameter: {family}:{key}=X ({range})"
             ))
         })?;
-        let value = parse_params(spec, family, params, &[key])?[0].ok_or_else(|| {
-            SpecError(format!("missing parameter '{key}' in '{spec}'"))
-        })?;
+        let value = parse_params(spec, family, params, &[key])?[0]
+            .ok_or_else(|| SpecError(format!("missing parameter '{key}' in '{spec}'")))?;
         if !(value >= *lo && value <= *hi) {
             return Err(SpecError(format!(
                 "parameter '{key}' = {value} is out of range in '{spec}': {range}"

@@ -73,8 +73,8 @@ impl Integrator for Bdf2 {
             solve: Solve::Implicit,
             symplectic: false,
             order: Some(2),
-            description: "two-step BDF on q' = f(q); carries q_{n−1}, started by a Taylor step back"
-                .into(),
+            description:
+                "two-step BDF on q' = f(q); carries q_{n−1}, started by a Taylor step back".into(),
         }
     }
 
@@ -99,15 +99,11 @@ impl Integrator for Bdf2 {
         let h = 2.0 * dt / 3.0;
         let [x_back, v_back] = &state.carried;
         let stage = ImplicitStage {
-            x_hat: &state
-                .x
-                .plus(&[(1.0 / 3.0, &state.x), (-1.0 / 3.0, x_back)]),
+            x_hat: &state.x.plus(&[(1.0 / 3.0, &state.x), (-1.0 / 3.0, x_back)]),
             cx: h,
             v_hat: &state.v.zeros_like(),
             cv: 1.0,
-            b: &state
-                .v
-                .plus(&[(1.0 / 3.0, &state.v), (-1.0 / 3.0, v_back)]),
+            b: &state.v.plus(&[(1.0 / 3.0, &state.v), (-1.0 / 3.0, v_back)]),
             s: h,
             t: state.t + dt,
         };

@@ -125,7 +125,8 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
     // Diagonal Jacobians (independent components, the lanes of a sweep) give
     // n independent s×s systems: solved one by one, so that a component's
     // result does not depend on its neighbours, bit for bit.
-    let diagonal = (0..n).all(|p| (0..n).all(|q| p == q || (jx[(p, q)] == 0.0 && jv[(p, q)] == 0.0)));
+    let diagonal =
+        (0..n).all(|p| (0..n).all(|q| p == q || (jx[(p, q)] == 0.0 && jv[(p, q)] == 0.0)));
     let block = |p: usize, q: usize| {
         Mat::<f64>::from_fn(s, s, |i, j| {
             let identity = if i == j && p == q { 1.0 } else { 0.0 };
@@ -135,7 +136,9 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
     let lus: Vec<_> = if diagonal {
         (0..n).map(|p| block(p, p).partial_piv_lu()).collect()
     } else {
-        let full = Mat::<f64>::from_fn(s * n, s * n, |r, col| block(r % n, col % n)[(r / n, col / n)]);
+        let full = Mat::<f64>::from_fn(s * n, s * n, |r, col| {
+            block(r % n, col % n)[(r / n, col / n)]
+        });
         vec![full.partial_piv_lu()]
     };
     let solve = |rhs: &mut Mat<f64>| {

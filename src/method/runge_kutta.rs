@@ -164,7 +164,8 @@ impl Tableau {
     pub fn implicit_midpoint() -> Self {
         Tableau {
             name: "implicit-midpoint".into(),
-            description: "one-stage Gauss–Legendre: q₊ = q + Δt·f((q + q₊)/2); symplectic, no damping".into(),
+            description:
+                "one-stage Gauss–Legendre: q₊ = q + Δt·f((q + q₊)/2); symplectic, no damping".into(),
             order: Some(2),
             a: vec![vec![0.5]],
             b: vec![1.0],
@@ -217,7 +218,8 @@ impl Tableau {
     pub fn order_from_conditions(&self) -> u32 {
         let s = self.b.len();
         let dot = |u: &[f64], w: &[f64]| u.iter().zip(w).map(|(p, q)| p * q).sum::<f64>();
-        let mul = |u: &[f64], w: &[f64]| -> Vec<f64> { u.iter().zip(w).map(|(p, q)| p * q).collect() };
+        let mul =
+            |u: &[f64], w: &[f64]| -> Vec<f64> { u.iter().zip(w).map(|(p, q)| p * q).collect() };
         let am = |u: &[f64]| -> Vec<f64> { (0..s).map(|i| dot(&self.a[i], u)).collect() };
         let b = &self.b;
         let e = vec![1.0; s];
@@ -282,7 +284,8 @@ impl Integrator for Tableau {
     ) -> Result<(), StepError> {
         let s = self.b.len();
         if self.structure() == Structure::FullyImplicit {
-            let (kx, kv) = coupled_stages(force, &state.x, &state.v, state.t, dt, &self.a, &self.c)?;
+            let (kx, kv) =
+                coupled_stages(force, &state.x, &state.v, state.t, dt, &self.a, &self.c)?;
             state.accel = None;
             advance(state, &self.b, &kx, &kv, dt);
             return Ok(());

@@ -59,7 +59,14 @@ impl Integrator for WilsonTheta {
         LAYOUT
     }
 
-    fn start<V: Vector, F: Force<V>>(&self, force: &F, x0: V, v0: V, t0: f64, _dt: f64) -> State<V> {
+    fn start<V: Vector, F: Force<V>>(
+        &self,
+        force: &F,
+        x0: V,
+        v0: V,
+        t0: f64,
+        _dt: f64,
+    ) -> State<V> {
         let a0 = force.accel(&x0, &v0, t0);
         let mut state = State::new(x0, v0, t0);
         state.carried[0] = a0;
@@ -88,9 +95,11 @@ impl Integrator for WilsonTheta {
         let inv = 1.0 / self.theta;
         // `u = a_θ` itself: `f(x_θ)` would multiply the cancellation in `x_θ` by K.
         let a_next = a.plus(&[(inv, &end.u), (-inv, &a)]);
-        let x = state
-            .x
-            .plus(&[(dt, &state.v), (dt * dt / 3.0, &a), (dt * dt / 6.0, &a_next)]);
+        let x = state.x.plus(&[
+            (dt, &state.v),
+            (dt * dt / 3.0, &a),
+            (dt * dt / 6.0, &a_next),
+        ]);
         let v = state.v.plus(&[(0.5 * dt, &a), (0.5 * dt, &a_next)]);
         state.carried[0] = a_next;
         state.set(x, v, None, dt);

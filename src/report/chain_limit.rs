@@ -23,7 +23,12 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
     };
     let finite: Vec<(Method, f64)> = ctx
         .methods()
-        .filter_map(|(m, l)| l.omega_stable.value().filter(|w| *w > 0.0).map(|w| (m.clone(), w)))
+        .filter_map(|(m, l)| {
+            l.omega_stable
+                .value()
+                .filter(|w| *w > 0.0)
+                .map(|w| (m.clone(), w))
+        })
         .collect();
     let measured: Vec<Vec<(f64, f64)>> = finite
         .par_iter()

@@ -23,7 +23,7 @@ pub const MEMBERS: [&str; 9] = [
 
 /// Ten orbits of the e = 0.6 orbit.
 const ORBITS: f64 = 10.0;
-/// Step sizes: eight halvings from this.
+/// Step sizes: six halvings from this.
 const DT_MAX: f64 = 0.05;
 
 const ERROR_RANGE: (f64, f64) = (1e-13, 10.0);
@@ -31,7 +31,7 @@ const ERROR_RANGE: (f64, f64) = (1e-13, 10.0);
 /// `(method, [(force evaluations, max relative energy error)])`.
 pub fn energy_against_cost() -> Vec<(Method, Vec<(f64, f64)>)> {
     let orbit = Orbit::new(0.6);
-    let dts = halving(DT_MAX, 8);
+    let dts = halving(DT_MAX, 6);
     MEMBERS
         .iter()
         .map(|s| {
@@ -61,7 +61,9 @@ pub fn figures(_ctx: &Context) -> Draw<Vec<Figure>> {
     let (lo, hi) = data
         .iter()
         .flat_map(|(_, ps)| ps.iter().map(|p| p.0))
-        .fold((f64::INFINITY, 0.0_f64), |(lo, hi), x| (lo.min(x), hi.max(x)));
+        .fold((f64::INFINITY, 0.0_f64), |(lo, hi), x| {
+            (lo.min(x), hi.max(x))
+        });
     let spec = LineChart {
         title: "Energy error against cost on the orbit (e = 0.6, 10 orbits)",
         x_desc: "force evaluations",
@@ -83,7 +85,7 @@ pub fn figures(_ctx: &Context) -> Draw<Vec<Figure>> {
         file: "compositions-energy.svg".into(),
         title: "Symplectic compositions: energy error against cost".into(),
         caption: "Largest relative energy error over ten orbits of the eccentric Kepler orbit against the force \
-                  evaluations spent, eight step sizes per method. First-order splittings (both symplectic Euler variants, \
+                  evaluations spent, six step sizes per method. First-order splittings (both symplectic Euler variants, \
                   adjoint to each other, on one line) fall with slope 1, the Verlet family with slope 2: leapfrog, velocity \
                   Verlet and the two-step Störmer form are one map in three sets of variables and lie on one line, position \
                   Verlet (its adjoint) has a five times smaller error here; Forest–Ruth and Yoshida's triple jump with slope 4: at 3 evaluations per step they overtake \

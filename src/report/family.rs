@@ -42,8 +42,14 @@ pub fn family_svg(family: &str, omega: f64, points: &[FamilyPoint]) -> Draw<Stri
     let x_range = points
         .iter()
         .map(|p| p.parameters[0].1)
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(x), hi.max(x)));
-    let x_range = if x_range.0 < x_range.1 { x_range } else { (x_range.0 - 0.5, x_range.0 + 0.5) };
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+            (lo.min(x), hi.max(x))
+        });
+    let x_range = if x_range.0 < x_range.1 {
+        x_range
+    } else {
+        (x_range.0 - 0.5, x_range.0 + 0.5)
+    };
     type Quantity = fn(&FamilyPoint) -> Option<f64>;
     let panels: [(&str, Quantity); 4] = [
         ("ρ∞", |p| Some(p.rho_infinity.min(2.0))),
@@ -59,11 +65,19 @@ pub fn family_svg(family: &str, omega: f64, points: &[FamilyPoint]) -> Draw<Stri
             font(TITLE),
         )?;
         for (area, (title, value)) in root.split_evenly((2, 2)).iter().zip(panels) {
-            let ys: Vec<f64> = points.iter().filter_map(value).filter(|y| y.is_finite()).collect();
-            let (lo, hi) = ys
+            let ys: Vec<f64> = points
                 .iter()
-                .fold((0.0_f64, f64::NEG_INFINITY), |(lo, hi), y| (lo.min(*y), hi.max(*y)));
-            let hi = if hi > lo { hi + 0.05 * (hi - lo) } else { lo + 1.0 };
+                .filter_map(value)
+                .filter(|y| y.is_finite())
+                .collect();
+            let (lo, hi) = ys.iter().fold((0.0_f64, f64::NEG_INFINITY), |(lo, hi), y| {
+                (lo.min(*y), hi.max(*y))
+            });
+            let hi = if hi > lo {
+                hi + 0.05 * (hi - lo)
+            } else {
+                lo + 1.0
+            };
             let mut chart = plane(area, Frame::Panel, title, (x_range, key), ((lo, hi), title))?;
             for (i, (_, group)) in groups.iter().enumerate() {
                 let line: Vec<(f64, f64)> = group
@@ -75,8 +89,16 @@ pub fn family_svg(family: &str, omega: f64, points: &[FamilyPoint]) -> Draw<Stri
             }
         }
         if groups.len() > 1 {
-            let labels = groups.iter().map(|(l, _)| l.as_str()).collect::<Vec<_>>().join("; ");
-            root.draw(&Text::new(format!("curves: {labels}"), (20, 880), font(super::style::LABEL)))?;
+            let labels = groups
+                .iter()
+                .map(|(l, _)| l.as_str())
+                .collect::<Vec<_>>()
+                .join("; ");
+            root.draw(&Text::new(
+                format!("curves: {labels}"),
+                (20, 880),
+                font(super::style::LABEL),
+            ))?;
         }
         Ok(())
     })

@@ -89,7 +89,13 @@ pub fn figures(_ctx: &Context) -> Draw<Vec<Figure>> {
                         let r = ACCURACY_MAX * i as f64 / SAMPLES as f64;
                         let s = spectrum(m, omega_of(r), 0.0).ok();
                         let value = s
-                            .and_then(|s| if which == 0 { s.period_error } else { s.damping_ratio })
+                            .and_then(|s| {
+                                if which == 0 {
+                                    s.period_error
+                                } else {
+                                    s.damping_ratio
+                                }
+                            })
                             .unwrap_or(f64::NAN);
                         (r, pick(value, r))
                     })
@@ -108,7 +114,13 @@ pub fn figures(_ctx: &Context) -> Draw<Vec<Figure>> {
         methods: &methods,
         extra_legend: vec![],
     };
-    let period_svg = line_chart(&period_spec, 0.0..ACCURACY_MAX, -0.05..0.4, &|_| Ok(()), &|_| Ok(()))?;
+    let period_svg = line_chart(
+        &period_spec,
+        0.0..ACCURACY_MAX,
+        -0.05..0.4,
+        &|_| Ok(()),
+        &|_| Ok(()),
+    )?;
     let damping_spec = LineChart {
         title: "Algorithmic damping ratio against Δt/T (x'' = −Kx)",
         x_desc: "Δt / T",
@@ -119,7 +131,13 @@ pub fn figures(_ctx: &Context) -> Draw<Vec<Figure>> {
         methods: &methods,
         extra_legend: vec![],
     };
-    let damping_svg = line_chart(&damping_spec, 0.0..ACCURACY_MAX, -0.01..0.3, &|_| Ok(()), &|_| Ok(()))?;
+    let damping_svg = line_chart(
+        &damping_spec,
+        0.0..ACCURACY_MAX,
+        -0.01..0.3,
+        &|_| Ok(()),
+        &|_| Ok(()),
+    )?;
     Ok(vec![
         Figure {
             file: "structural-spectral-radius.svg".into(),

@@ -61,11 +61,12 @@ pub fn solve_dense(l: &[Vec<f64>], r: &[Vec<f64>]) -> Vec<Vec<f64>> {
             .max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))
             .unwrap();
         a.swap(col, pivot);
-        for i in 0..n {
+        let pivot_row = a[col].clone();
+        for (i, row) in a.iter_mut().enumerate() {
             if i != col {
-                let f = a[i][col] / a[col][col];
-                for k in col..n + m {
-                    a[i][k] -= f * a[col][k];
+                let f = row[col] / pivot_row[col];
+                for (x, p) in row.iter_mut().zip(&pivot_row).skip(col) {
+                    *x -= f * p;
                 }
             }
         }
