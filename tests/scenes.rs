@@ -148,7 +148,8 @@ fn oscillator_just_inside_bounded_just_outside_diverges() {
         assert!(outside.diverged, "{method}: did not diverge at 1.005·limit");
         tested += 1;
     }
-    assert_eq!(tested, 7);
+    // The notes' seven and the six explicit splittings and compositions.
+    assert_eq!(tested, 13);
 }
 
 #[test]

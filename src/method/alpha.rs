@@ -33,8 +33,8 @@
 //! the balance `a₊ = [(1 − α_f)·f₊ + α_f·f − α_m·a]/(1 − α_m)` is the same in
 //! exact arithmetic but subtracts forces of size Ω²·x that cancel as Ω → ∞.
 
-use super::newton::ImplicitStage;
-use super::{Component, Integrator, MethodInfo, Slot, Solve, State};
+use super::newmark::solve_for_velocity;
+use super::{Component, Integrator, MethodInfo, Solve, State, XVA};
 use crate::model::{Force, StepError, Vector};
 
 /// Which member of the family, and by which parameter it was named.
@@ -71,22 +71,6 @@ pub struct Alpha {
     /// Newmark γ.
     pub gamma: f64,
 }
-
-/// The state `(x_n, v_n, a_n)`.
-const LAYOUT: &[Component] = &[
-    Component {
-        slot: Slot::X,
-        name: "x_n",
-    },
-    Component {
-        slot: Slot::V,
-        name: "v_n",
-    },
-    Component {
-        slot: Slot::Carried(0),
-        name: "a_n",
-    },
-];
 
 impl Alpha {
     /// Generalized-α with spectral radius at infinity `ρ∞ ∈ [0, 1]`:
@@ -167,17 +151,19 @@ impl Integrator for Alpha {
     }
 
     fn layout(&self) -> &'static [Component] {
-        LAYOUT
+        XVA
     }
 
     /// `a₀ = f(x₀, v₀, t₀)`: the algorithmic acceleration starts consistent.
-    fn start<V: Vector, F: Force<V>>(&self, force: &F, x0: V, v0: V, t0: f64, dt: f64) -> State<V> {
-        let _ = dt;
-        let a0 = force.accel(&x0, &v0, t0);
-        let mut state = State::new(x0, v0, t0);
-        state.accel = Some(a0.clone());
-        state.carried[0] = a0;
-        state
+    fn start<V: Vector, F: Force<V>>(
+        &self,
+        force: &F,
+        x0: V,
+        v0: V,
+        t0: f64,
+        _dt: f64,
+    ) -> State<V> {
+        State::with_consistent_acceleration(force, x0, v0, t0)
     }
 
     fn step<V: Vector, F: Force<V>>(
@@ -196,21 +182,17 @@ impl Integrator for Alpha {
             ..
         } = *self;
         let w = gamma * dt / (1.0 - alpha_m);
-        let stage = ImplicitStage {
-            x_hat: &state.x.plus(&[
-                (dt * (1.0 - beta / gamma), &state.v),
-                (dt * dt * (0.5 * gamma - beta) / gamma, &a),
-            ]),
-            cx: beta * dt / gamma,
-            v_hat: &state.v.zeros_like(),
-            cv: 1.0,
-            b: &state
-                .v
-                .plus(&[(dt * (1.0 - gamma) - w * alpha_m, &a), (w * alpha_f, &f)]),
-            s: w * (1.0 - alpha_f),
-            t: state.t + dt,
-        };
-        let end = stage.solve(force, state.v.plus(&[(dt, &a)]))?;
+        let b = state
+            .v
+            .plus(&[(dt * (1.0 - gamma) - w * alpha_m, &a), (w * alpha_f, &f)]);
+        let end = solve_for_velocity(
+            force,
+            state,
+            &a,
+            (beta, gamma),
+            dt,
+            (&b, w * (1.0 - alpha_f)),
+        )?;
         // From the velocity update, in quantities of the size of the result;
         // the balance would subtract forces of size Ω²·x that cancel.
         let r = 1.0 / (gamma * dt);

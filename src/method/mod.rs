@@ -78,6 +78,23 @@ pub const XV: &[Component] = &[
     },
 ];
 
+/// The state of a method that carries an algorithmic acceleration `a_n`
+/// (not equal to `a(x_n, v_n)`): the α family, Wilson-θ. `m = 3`.
+pub const XVA: &[Component] = &[
+    Component {
+        slot: Slot::X,
+        name: "x_n",
+    },
+    Component {
+        slot: Slot::V,
+        name: "v_n",
+    },
+    Component {
+        slot: Slot::Carried(0),
+        name: "a_n",
+    },
+];
+
 /// What a method carries from step to step.
 ///
 /// `x` and `v` are the method's own variables (for [`Leapfrog`], `v` is the
@@ -130,6 +147,16 @@ impl<V: Vector> State<V> {
         self.v = v;
         self.accel = accel;
         self.t += dt;
+    }
+
+    /// The start of a method that carries an acceleration ([`XVA`]): `a₀ =
+    /// a(x₀, v₀, t₀)`, consistent with the force, and the same value cached.
+    pub fn with_consistent_acceleration<F: Force<V>>(force: &F, x0: V, v0: V, t0: f64) -> Self {
+        let a0 = force.accel(&x0, &v0, t0);
+        let mut state = State::new(x0, v0, t0);
+        state.accel = Some(a0.clone());
+        state.carried[0] = a0;
+        state
     }
 
     /// The vector in `slot`.

@@ -20,7 +20,7 @@
 //! vanishes for β = γ/2 and `v₊` comes out of a division.
 //! Explicit when β = 0 and the force does not depend on velocity.
 
-use super::newton::ImplicitStage;
+use super::newton::{ImplicitStage, StageSolution};
 use super::{Integrator, MethodInfo, Solve, State};
 use crate::model::{Force, StepError, Vector};
 
@@ -116,20 +116,37 @@ impl Integrator for Newmark {
     ) -> Result<(), StepError> {
         let a = state.accel_now(force);
         let Newmark { beta, gamma } = *self;
-        let stage = ImplicitStage {
-            x_hat: &state.x.plus(&[
-                (dt * (1.0 - beta / gamma), &state.v),
-                (dt * dt * (0.5 * gamma - beta) / gamma, &a),
-            ]),
-            cx: beta * dt / gamma,
-            v_hat: &state.v.zeros_like(),
-            cv: 1.0,
-            b: &state.v.plus(&[(dt * (1.0 - gamma), &a)]),
-            s: gamma * dt,
-            t: state.t + dt,
-        };
-        let end = stage.solve(force, state.v.plus(&[(dt, &a)]))?;
+        let b = state.v.plus(&[(dt * (1.0 - gamma), &a)]);
+        let end = solve_for_velocity(force, state, &a, (beta, gamma), dt, (&b, gamma * dt))?;
         state.set(end.x, end.v, Some(end.a), dt);
         Ok(())
     }
+}
+
+/// Newmark's position update with `a₊` eliminated, solved for `u = v₊`:
+/// `x₊ = x̂ + (βΔt/γ)·u` with `x̂ = x + Δt(1 − β/γ)·v + Δt²(γ/2 − β)/γ·a`, and
+/// `u = b + s·f(x₊, u, t + Δt)`, where `a` is the acceleration the update
+/// carries and `(b, s)` say how the balance weights the new force (Newmark:
+/// `b = v + Δt(1 − γ)·a`, `s = γΔt`; the α family weights old and new).
+pub(crate) fn solve_for_velocity<V: Vector, F: Force<V>>(
+    force: &F,
+    state: &State<V>,
+    a: &V,
+    (beta, gamma): (f64, f64),
+    dt: f64,
+    (b, s): (&V, f64),
+) -> Result<StageSolution<V>, StepError> {
+    let stage = ImplicitStage {
+        x_hat: &state.x.plus(&[
+            (dt * (1.0 - beta / gamma), &state.v),
+            (dt * dt * (0.5 * gamma - beta) / gamma, a),
+        ]),
+        cx: beta * dt / gamma,
+        v_hat: &state.v.zeros_like(),
+        cv: 1.0,
+        b,
+        s,
+        t: state.t + dt,
+    };
+    stage.solve(force, state.v.plus(&[(dt, a)]))
 }

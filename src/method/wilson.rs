@@ -14,7 +14,7 @@
 //! Element Procedures*, §9.2).
 
 use super::newton::ImplicitStage;
-use super::{Component, Integrator, MethodInfo, Slot, Solve, State};
+use super::{Component, Integrator, MethodInfo, Solve, State, XVA};
 use crate::model::{Force, StepError, Vector};
 
 /// Wilson-θ with its θ ≥ 1.
@@ -23,22 +23,6 @@ pub struct WilsonTheta {
     /// The extension factor θ ≥ 1.
     pub theta: f64,
 }
-
-/// The state `(x_n, v_n, a_n)`.
-const LAYOUT: &[Component] = &[
-    Component {
-        slot: Slot::X,
-        name: "x_n",
-    },
-    Component {
-        slot: Slot::V,
-        name: "v_n",
-    },
-    Component {
-        slot: Slot::Carried(0),
-        name: "a_n",
-    },
-];
 
 impl Integrator for WilsonTheta {
     fn info(&self) -> MethodInfo {
@@ -56,7 +40,7 @@ impl Integrator for WilsonTheta {
     }
 
     fn layout(&self) -> &'static [Component] {
-        LAYOUT
+        XVA
     }
 
     fn start<V: Vector, F: Force<V>>(
