@@ -17,7 +17,7 @@
 use faer::Mat;
 use num_complex::Complex64;
 
-use super::linearise::{Amplification, Mat2};
+use super::linearise::{Amplification, MAX_STATE, Mat2};
 
 /// `det m = m₀₀·m₁₁ − m₀₁·m₁₀`.
 #[inline]
@@ -249,10 +249,10 @@ pub fn characteristic_polynomial(g: &Amplification) -> Vec<f64> {
     let m = g.size();
     let mut c = vec![0.0; m + 1];
     c[m] = 1.0;
-    let mut prev = vec![vec![0.0; m]; m];
+    let mut prev = [[0.0; MAX_STATE]; MAX_STATE];
     for k in 1..=m {
         // M_k = G·M_{k−1} + c_{m−k+1}·I
-        let mut mk = vec![vec![0.0; m]; m];
+        let mut mk = [[0.0; MAX_STATE]; MAX_STATE];
         for i in 0..m {
             for j in 0..m {
                 mk[i][j] = (0..m).map(|l| g[i][l] * prev[l][j]).sum::<f64>();
@@ -311,6 +311,12 @@ pub fn deflated_eigenvalues(g: &Amplification) -> Vec<Complex64> {
 /// coefficients are summed from. A root that is 0 in exact arithmetic (a
 /// redundant carried acceleration) computes as ±ε/gap; this bound says so.
 pub fn deflated_roots(g: &Amplification) -> Vec<(Complex64, f64)> {
+    if let Some(m) = g.mat2() {
+        // det(λI − G)/(λ − 1) = λ − (tr G − 1): the same arithmetic as below, without the lists.
+        let l = m[0][0] + m[1][1] - 1.0;
+        let size = g.max_abs().max(1.0).powi(2) * 2.0 * f64::EPSILON;
+        return vec![(Complex64::new(l, 0.0), size * (1.0 + l.abs()))];
+    }
     let p = characteristic_polynomial(g);
     let m = p.len();
     // p(λ) = λ^m + Σ p_k λ^k = (λ − 1)·q(λ): q_{m−1} = 1, q_{k−1} = p_k + q_k.
