@@ -35,6 +35,10 @@ pub enum Command {
     Methods(MethodsArgs),
     /// The amplification matrix G at one point (Ω, δ) and its eigenvalues,
     /// spectral radius, det G, period error and damping ratio.
+    ///
+    /// G is m×m on the method's state (`steplab methods` names it): the
+    /// principal pair (closest to the exact e^{λΔt}) is listed apart from the
+    /// spurious roots of a carried acceleration or a previous step.
     Eig(EigArgs),
     /// Stability and monotone limits: omega_stable (a = −Kx), delta_stable and
     /// delta_monotone (a = −Dv), found by bisection to 1e-12 relative.
@@ -163,9 +167,12 @@ pub struct SweepArgs {
 
 #[derive(Debug, Args)]
 pub struct CheckArgs {
-    /// The spec: `tolerance = …` and [[expect]] tables with method = "…" and
-    /// omega_stable / delta_stable / delta_monotone (number or "unbounded") or
-    /// area_preserving = true|false. See examples/seed-limits.toml.
+    /// The spec: `tolerance = …` and [[expect]] tables with method = "…" (any
+    /// spec; a file method's path relative to the spec) and omega_stable /
+    /// delta_stable / delta_monotone (number or "unbounded"), area_preserving,
+    /// rho_infinity = X, spectral_radius = { omega = W, delta = D, value = X },
+    /// order = N (observed on the oscillator, ±0.1), unconditionally_stable.
+    /// See examples/seed-limits.toml and examples/family-limits.toml.
     #[arg(value_name = "SPEC.toml")]
     pub spec: PathBuf,
     /// Table or JSON (CSV is not offered: the rows mix numbers and verdicts).
