@@ -79,7 +79,7 @@ impl Table {
     }
 }
 
-fn csv_cell(cell: &str) -> String {
+pub fn csv_cell(cell: &str) -> String {
     if cell.contains([',', '"', '\n']) {
         format!("\"{}\"", cell.replace('"', "\"\""))
     } else {

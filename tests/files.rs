@@ -280,3 +280,32 @@ fn fireworks_refuses_methods_that_carry_more_than_x_and_v() {
         &["a_n"],
     );
 }
+
+#[test]
+fn sweep_csv_quotes_a_spec_with_commas() {
+    let o = steplab(&[
+        "sweep",
+        "-m",
+        "newmark:beta=0.3,gamma=0.6",
+        "-r",
+        "3",
+        "--format",
+        "csv",
+    ]);
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("method,omega,delta,class,spectral_radius,det")
+    );
+    for line in lines {
+        assert!(
+            line.starts_with("\"newmark:beta=0.3,gamma=0.6\","),
+            "{line}"
+        );
+        // Six fields once the quoted one is taken as one.
+        assert_eq!(line.rsplitn(6, ',').count(), 6, "{line}");
+        assert_eq!(line.split(',').count(), 7, "{line}");
+    }
+}

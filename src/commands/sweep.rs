@@ -7,7 +7,7 @@ use steplab::analysis::{self, BuiltinSweep, Grid, Interval, SweepPoint};
 
 use super::Failure;
 use crate::cli::{SweepArgs, SweepFormat};
-use crate::output::{Table, exact, write_json};
+use crate::output::{Table, csv_cell, exact, write_json};
 
 const MAX_GRID_BYTES: usize = 4 << 30;
 /// Points a summary sweep may classify (about three minutes at 50 M points/s).
@@ -75,7 +75,7 @@ pub fn run(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
         SweepFormat::Csv => {
             writeln!(out, "method,omega,delta,class,spectral_radius,det")?;
             for m in &a.method {
-                let name = m.name();
+                let name = csv_cell(&m.name());
                 for p in sweeper.points(m) {
                     writeln!(
                         out,
