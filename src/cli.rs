@@ -156,8 +156,8 @@ pub struct SweepArgs {
     /// Range of δ = Δt·D, as A:B with 0 ≤ A ≤ B.
     #[arg(long, value_name = "A:B", default_value = "0:4", value_parser = parse_range, allow_hyphen_values = true)]
     pub delta: (f64, f64),
-    /// Points per axis (N×N points in all).
-    #[arg(long, short, value_name = "N", default_value_t = 400)]
+    /// Points per axis (N×N points in all), ≥ 1.
+    #[arg(long, short, value_name = "N", default_value_t = 400, value_parser = whole_number::<usize>, allow_negative_numbers = true)]
     pub resolution: usize,
     #[command(flatten)]
     pub tolerance: ToleranceArg,
@@ -176,8 +176,17 @@ pub struct CheckArgs {
     #[arg(value_name = "SPEC.toml")]
     pub spec: PathBuf,
     /// Table or JSON (CSV is not offered: the rows mix numbers and verdicts).
-    #[arg(long, value_enum, default_value_t = Format::Table)]
-    pub format: Format,
+    #[arg(long, value_enum, default_value_t = CheckFormat::Table)]
+    pub format: CheckFormat,
+}
+
+/// Output format of `check`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum CheckFormat {
+    /// Aligned columns and a summary line.
+    Table,
+    /// JSON for scripts.
+    Json,
 }
 
 #[derive(Debug, Args)]
@@ -281,8 +290,8 @@ pub struct SceneArgs {
     /// Particles of the chain (1 to 2000), or rockets of the fireworks.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=2000))]
     pub particles: Option<u32>,
-    /// Random seed of the fireworks.
-    #[arg(long, value_name = "S", default_value_t = 7)]
+    /// Random seed of the fireworks (a whole number ≥ 0).
+    #[arg(long, value_name = "S", default_value_t = 7, value_parser = whole_number::<u64>, allow_negative_numbers = true)]
     pub seed: u64,
 }
 
@@ -296,8 +305,8 @@ pub struct SimulateArgs {
     /// Time step (default: one well inside every explicit limit of the scene).
     #[arg(long, value_name = "H", value_parser = positive_finite, allow_negative_numbers = true)]
     pub dt: Option<f64>,
-    /// Steps (default: about one period, or 10 s of fireworks).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=100_000_000))]
+    /// Steps, 1 to 100 000 000 (default: about one period, or 10 s of fireworks).
+    #[arg(long, value_name = "N", value_parser = step_count, allow_negative_numbers = true)]
     pub steps: Option<u64>,
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
@@ -387,4 +396,22 @@ fn parse_signed_range(text: &str) -> Result<(f64, f64), String> {
         ));
     }
     Ok((a, b))
+}
+
+/// A whole number ≥ 0 of type `T`, with a message that says so.
+fn whole_number<T: std::str::FromStr>(text: &str) -> Result<T, String> {
+    text.trim()
+        .parse()
+        .map_err(|_| format!("'{text}' is not a whole number ≥ 0 (e.g. 400)"))
+}
+
+fn step_count(text: &str) -> Result<u64, String> {
+    let n: u64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{text}' is not a whole number of steps from 1 to 100000000"))?;
+    if !(1..=100_000_000).contains(&n) {
+        return Err(format!("{n} steps: give 1 to 100000000"));
+    }
+    Ok(n)
 }

@@ -678,3 +678,38 @@ fn simulate_converge_and_work_precision_from_the_command_line() {
     assert_bad_input(&["converge", "--scene", "fireworks"], "no exact solution");
     assert_bad_input(&["work-precision", "--scene", "chain"], "no exact solution");
 }
+
+#[test]
+fn negative_counts_and_unoffered_formats_say_what_is_valid() {
+    assert_bad_input(&["sweep", "-m", "rk4", "-r", "-5"], "whole number ≥ 0");
+    assert_bad_input(
+        &[
+            "simulate",
+            "--scene",
+            "oscillator",
+            "-m",
+            "rk4",
+            "--steps",
+            "-1",
+        ],
+        "steps",
+    );
+    assert_bad_input(
+        &[
+            "simulate",
+            "--scene",
+            "fireworks",
+            "-m",
+            "rk4",
+            "--seed",
+            "-1",
+        ],
+        "whole number ≥ 0",
+    );
+    assert_bad_input(
+        &["check", "examples/seed-limits.toml", "--format", "csv"],
+        "csv",
+    );
+    let o = steplab(&["advise", "--k", "0", "--dt", "0.1"]);
+    assert!(stdout(&o).contains("does not move"), "{}", stdout(&o));
+}

@@ -49,7 +49,9 @@ pub fn run(a: AdviseArgs, out: &mut impl Write) -> Result<(), Failure> {
         "Ω = Δt·√K = {}, δ = Δt·D = {}: the exact motion {}.",
         num(omega),
         num(delta),
-        if advice.exact_oscillates {
+        if omega == 0.0 && delta == 0.0 {
+            "does not move: no stiffness and no damping (K = D = 0), so every consistent method is exact"
+        } else if advice.exact_oscillates {
             "oscillates (δ < 2Ω)"
         } else {
             "decays without oscillating (δ ≥ 2Ω)"

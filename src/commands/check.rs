@@ -7,7 +7,7 @@ use serde_json::json;
 use steplab::check::{self, Expected, Measured, Outcome, Quantity};
 
 use super::Failure;
-use crate::cli::{CheckArgs, Format};
+use crate::cli::{CheckArgs, CheckFormat};
 use crate::output::{Table, limit, num, write_json};
 
 fn expected_text(e: &Expected) -> String {
@@ -40,7 +40,7 @@ pub fn run(a: CheckArgs, out: &mut impl Write) -> Result<u8, Failure> {
     let outcomes: Vec<Outcome> = check::run(&spec);
     let failed = outcomes.iter().filter(|o| !o.pass).count();
     match a.format {
-        Format::Json => {
+        CheckFormat::Json => {
             let rows: Vec<_> = outcomes
                 .iter()
                 .map(|o| {
@@ -69,7 +69,7 @@ pub fn run(a: CheckArgs, out: &mut impl Write) -> Result<u8, Failure> {
                 &json!({"tolerance": spec.tolerance, "failed": failed, "outcomes": rows}),
             )?;
         }
-        _ => {
+        CheckFormat::Table => {
             let mut t = Table::new(vec!["method", "quantity", "expected", "measured", "result"]);
             for o in &outcomes {
                 t.push(vec![
