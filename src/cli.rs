@@ -275,7 +275,11 @@ pub struct FamilyArgs {
 /// A scene and its parameters.
 #[derive(Debug, Args)]
 pub struct SceneArgs {
-    /// projectile, oscillator, damped, orbit, chain or fireworks.
+    /// projectile, oscillator, damped, orbit, chain or fireworks (work-precision
+    /// and converge take the first four: they have exact solutions). Errors are
+    /// max-norms over the components; the orbit (GM = 1, semi-major axis 1,
+    /// period 2π) starts at perihelion x₀ = (1 − e, 0) with v₀ = (0, √((1 + e)/(1 − e))),
+    /// for e = 0.6 x₀ = (0.4, 0), v₀ = (0, 2).
     #[arg(long, value_name = "NAME", value_parser = clap::builder::PossibleValuesParser::new(steplab::scene::SCENE_NAMES))]
     pub scene: String,
     /// Stiffness K (oscillator, damped; spring stiffness of chain).

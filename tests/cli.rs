@@ -713,3 +713,21 @@ fn negative_counts_and_unoffered_formats_say_what_is_valid() {
     let o = steplab(&["advise", "--k", "0", "--dt", "0.1"]);
     assert!(stdout(&o).contains("does not move"), "{}", stdout(&o));
 }
+
+#[test]
+fn report_refuses_a_file_as_target_and_simulate_says_where_it_starts() {
+    let file = temp_file("not-a-folder", "x");
+    assert_bad_input(
+        &["report", "--out", file.to_str().unwrap()],
+        "exists and is not a folder",
+    );
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "x");
+    let o = steplab(&[
+        "simulate", "--scene", "orbit", "-m", "rk4", "--format", "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    // Perihelion of the e = 0.6 orbit with GM = 1, a = 1: (1 − e, 0), speed √((1 + e)/(1 − e)) = 2.
+    assert_eq!(v["initial"]["x"], serde_json::json!([0.4, 0.0]));
+    assert!((v["initial"]["v"][1].as_f64().unwrap() - 2.0).abs() < 1e-15);
+    assert!(v["error_norm"].as_str().unwrap().contains("max"));
+}

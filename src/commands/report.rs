@@ -9,6 +9,12 @@ use crate::cli::ReportArgs;
 
 pub fn run(a: ReportArgs, out: &mut impl Write) -> Result<(), Failure> {
     use std::io::IsTerminal;
+    steplab::report::check_target(&a.out).map_err(|e| {
+        Failure::input(format!(
+            "cannot write the report into '{}': {e} (choose a writable folder with --out)",
+            a.out.display()
+        ))
+    })?;
     let options = ReportOptions {
         methods: if a.method.is_empty() {
             steplab::method::Method::seed()

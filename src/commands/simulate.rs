@@ -94,6 +94,9 @@ pub fn run(a: SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
             ];
             let mut value = serde_json::to_value(&r).map_err(|e| Failure::input(e.to_string()))?;
             value["scene"] = json!(scene.name());
+            let (x0, v0) = scene.initial_state();
+            value["initial"] = json!({"x": x0, "v": v0});
+            value["error_norm"] = json!("max over components of |x − x_exact|");
             (rows, value)
         }
         SceneChoice::Fireworks(_) if a.method.layout() != steplab::method::XV => {

@@ -161,6 +161,25 @@ pub fn render(
     Ok(files)
 }
 
+/// Checks before any work that `out` can take a report: not an existing
+/// file, and a folder beside which the staging folder can be made.
+pub fn check_target(out: &Path) -> io::Result<()> {
+    if out.exists() && !out.is_dir() {
+        return Err(io::Error::new(
+            io::ErrorKind::AlreadyExists,
+            "it exists and is not a folder",
+        ));
+    }
+    let parent = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    fs::create_dir_all(&parent)?;
+    let probe = parent.join(format!(".steplab-probe-{}", std::process::id()));
+    fs::create_dir(&probe)?;
+    fs::remove_dir(&probe)
+}
+
 /// Writes `files` into `out` so that an interrupted run leaves the previous
 /// report whole: everything goes into a temporary folder beside `out` first,
 /// then each file is renamed into place (atomic per file on one file system).

@@ -41,6 +41,14 @@ macro_rules! with_scene {
 }
 
 impl BuiltinScene {
+    /// `(x₀, v₀)`, component by component.
+    pub fn initial_state(&self) -> (Vec<f64>, Vec<f64>) {
+        with_scene!(self, s => {
+            let (x, v) = super::Scene::initial(s);
+            (super::components(&x), super::components(&v))
+        })
+    }
+
     /// The name `--scene` takes.
     pub fn name(&self) -> &'static str {
         match self {
