@@ -203,6 +203,107 @@ fn method_in_spec(spec: &str, file: &str) -> String {
     spec.to_string()
 }
 
+/// The line of `key = …` in the `nth` `[[expect]]` table (top level when `None`).
+fn line_of_key(text: &str, key: &str, nth: Option<usize>) -> Option<usize> {
+    let mut table: Option<usize> = None;
+    for (i, line) in text.lines().enumerate() {
+        let t = line.trim_start();
+        if t.starts_with("[[expect]]") {
+            table = Some(table.map_or(0, |k| k + 1));
+        } else if table == nth
+            && t.strip_prefix(key)
+                .is_some_and(|rest| rest.trim_start().starts_with('='))
+        {
+            return Some(i + 1);
+        }
+    }
+    None
+}
+
+/// Checks the shape of every known key before serde sees it, so that a
+/// wrong value is named with its key, the form expected and the line (serde's
+/// own messages speak of untagged enums and sequences).
+fn shapes(text: &str, file: &str) -> Result<(), SpecFileError> {
+    use toml::Value;
+    let Ok(table) = toml::from_str::<toml::Table>(text) else {
+        return Ok(()); // a syntax error: toml's message, with its line, follows
+    };
+    let err = |key: &str, nth: Option<usize>, message: String| SpecFileError {
+        location: match line_of_key(text, key, nth) {
+            Some(l) => format!("{file}:{l}"),
+            None => file.to_string(),
+        },
+        message,
+    };
+    let number = |v: &Value| matches!(v, Value::Float(_) | Value::Integer(_));
+    for key in ["tolerance", "max", "rho_tolerance"] {
+        if let Some(v) = table.get(key).filter(|v| !number(v)) {
+            return Err(err(
+                key,
+                None,
+                format!("key '{key}' must be a number, e.g. {key} = 1e-9 (got {v})"),
+            ));
+        }
+    }
+    let expects = match table.get("expect") {
+        None => return Ok(()),
+        Some(Value::Array(items)) => items,
+        Some(_) => {
+            return Err(SpecFileError {
+                location: file.to_string(),
+                message: "'expect' must be an array of tables: write each as [[expect]] (two brackets), not [expect]".into(),
+            });
+        }
+    };
+    for (n, e) in expects.iter().enumerate() {
+        let Value::Table(e) = e else { continue };
+        for key in ["omega_stable", "delta_stable", "delta_monotone"] {
+            match e.get(key) {
+                None | Some(Value::Float(_) | Value::Integer(_)) => {}
+                Some(Value::String(s)) if s == "unbounded" => {}
+                Some(v) => {
+                    return Err(err(
+                        key,
+                        Some(n),
+                        format!("key '{key}': expected a number ≥ 0 or \"unbounded\", got {v}"),
+                    ));
+                }
+            }
+        }
+        for key in ["rho_infinity", "order"] {
+            if let Some(v) = e.get(key).filter(|v| !number(v)) {
+                return Err(err(
+                    key,
+                    Some(n),
+                    format!("key '{key}': expected a number, got {v}"),
+                ));
+            }
+        }
+        for key in ["area_preserving", "unconditionally_stable"] {
+            if let Some(v) = e.get(key).filter(|v| !matches!(v, Value::Boolean(_))) {
+                return Err(err(
+                    key,
+                    Some(n),
+                    format!("key '{key}': expected true or false, got {v}"),
+                ));
+            }
+        }
+        if let Some(v) = e
+            .get("spectral_radius")
+            .filter(|v| !matches!(v, Value::Table(_)))
+        {
+            return Err(err(
+                "spectral_radius",
+                Some(n),
+                format!(
+                    "key 'spectral_radius': expected {{ omega = W, delta = D, value = X }}, got {v}"
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Parses a spec; `file` names the file in errors and locates file methods.
 pub fn parse_spec(text: &str, file: &str) -> Result<CheckSpec, SpecFileError> {
     let at = |span: Option<std::ops::Range<usize>>, message: String| SpecFileError {
@@ -212,6 +313,7 @@ pub fn parse_spec(text: &str, file: &str) -> Result<CheckSpec, SpecFileError> {
         },
         message,
     };
+    shapes(text, file)?;
     let raw: RawSpec = toml::from_str(text).map_err(|e| {
         let message = e.message().trim().replace('\n', " ");
         at(e.span(), message)

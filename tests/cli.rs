@@ -731,3 +731,33 @@ fn report_refuses_a_file_as_target_and_simulate_says_where_it_starts() {
     assert!((v["initial"]["v"][1].as_f64().unwrap() - 2.0).abs() < 1e-15);
     assert!(v["error_norm"].as_str().unwrap().contains("max"));
 }
+
+#[test]
+fn spec_shape_errors_name_the_key_the_form_and_the_line() {
+    let cases = [
+        (
+            "t.toml",
+            "tolerance = \"tight\"\n[[expect]]\nmethod = \"rk4\"\nomega_stable = 2\n",
+            "t.toml:1: key 'tolerance' must be a number",
+        ),
+        (
+            "l.toml",
+            "[[expect]]\nmethod = \"rk4\"\nomega_stable = 2\n[[expect]]\nmethod = \"bathe\"\nomega_stable = true\n",
+            "l.toml:6: key 'omega_stable': expected a number ≥ 0 or \"unbounded\"",
+        ),
+        (
+            "a.toml",
+            "[expect]\nmethod = \"rk4\"\nomega_stable = 2\n",
+            "write each as [[expect]]",
+        ),
+        (
+            "b.toml",
+            "[[expect]]\nmethod = \"rk4\"\narea_preserving = 1\n",
+            "key 'area_preserving': expected true or false",
+        ),
+    ];
+    for (name, text, message) in cases {
+        let path = temp_file(name, text);
+        assert_bad_input(&["check", path.to_str().unwrap()], message);
+    }
+}
