@@ -101,7 +101,9 @@ pub enum SweepFormat {
 #[derive(Debug, Args)]
 pub struct ToleranceArg {
     /// Stable means ρ ≤ 1 + TOL (ρ = 1 in exact arithmetic computes as 1 ± a few ε);
-    /// eigenvalues count as real when |Im λ| ≤ TOL.
+    /// eigenvalues count as real when |Im λ| ≤ TOL. A 2×2 discriminant within
+    /// 64ε of the size of its terms ((τ/2)² + ((a−d)/2)² + |bc|) is a double real
+    /// root: a perturbation ε moves a double root by √ε, which TOL cannot absorb.
     #[arg(long, value_name = "TOL", default_value_t = DEFAULT_TOLERANCE, value_parser = positive_finite, allow_negative_numbers = true)]
     pub tolerance: f64,
 }

@@ -25,6 +25,9 @@ pub fn det2(m: &Mat2) -> f64 {
     m[0][0] * m[1][1] - m[0][1] * m[1][0]
 }
 
+/// A 2×2 discriminant this small relative to its terms is a double root (see [`Eig2::new`]).
+pub const DOUBLE_ROOT_RELATIVE: f64 = 64.0 * f64::EPSILON;
+
 /// The eigenvalues of a real 2×2 matrix, `λ = τ/2 ± √(τ²/4 − det)`, kept in
 /// the form the analysis needs them.
 ///
@@ -46,12 +49,22 @@ pub struct Eig2 {
 
 impl Eig2 {
     /// Eigenvalues of `m`.
+    ///
+    /// A double root moves by `√ε` under a perturbation `ε` of `G`, so a
+    /// discriminant within round-off of zero, `|disc| ≤ DOUBLE_ROOT_RELATIVE·s`
+    /// with `s = (τ/2)² + ((a − d)/2)² + |b·c|` (the size of the terms it is
+    /// made of), is a double real root: on the critical line δ = 2Ω the pair
+    /// is real, not complex with |Im λ| ≈ 1e-9 and an absurd damping ratio.
     #[inline]
     pub fn new(m: &Mat2) -> Self {
         let [[a, b], [c, d]] = *m;
         let half_trace = 0.5 * (a + d);
         let half_diff = 0.5 * (a - d);
         let disc = half_diff * half_diff + b * c;
+        let scale = half_trace * half_trace + half_diff * half_diff + (b * c).abs();
+        let double = disc.abs() <= DOUBLE_ROOT_RELATIVE * scale;
+        // Branch-free selects, so that lanes vectorise.
+        let disc = if double { 0.0 } else { disc };
         let root = disc.abs().sqrt();
         let big = half_trace + root.copysign(half_trace);
         let small = if big != 0.0 { det2(m) / big } else { 0.0 };
