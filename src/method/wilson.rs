@@ -51,10 +51,7 @@ impl Integrator for WilsonTheta {
         t0: f64,
         _dt: f64,
     ) -> State<V> {
-        let a0 = force.accel(&x0, &v0, t0);
-        let mut state = State::new(x0, v0, t0);
-        state.carried[0] = a0;
-        state
+        State::with_consistent_acceleration(force, x0, v0, t0)
     }
 
     fn step<V: Vector, F: Force<V>>(
