@@ -177,8 +177,9 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
             file: format!("convergence-{}.svg", scene.name()),
             title: format!("Convergence: {}", scene.name()),
             caption: format!(
-                "Largest position error over the run against Δt (five halvings); the least-squares slope is the observed order: {}. \
-                 Exact to round-off, so not drawn: {}.",
+                "Largest position error over the run against Δt (five halvings), from a start that excites every error term \
+                 (the oscillator's (x₀, v₀) = (1, 1)); the least-squares slope is the observed order: {}. \
+                 Fox–Goodwin is second order although its period error is fourth order. Exact to round-off, so not drawn: {}.",
                 if orders.is_empty() { "none".into() } else { orders.join(", ") },
                 exact_list(methods, &results)
             ),

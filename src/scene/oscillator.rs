@@ -26,8 +26,11 @@ impl Scene for Oscillator {
     fn force(&self) -> &LinearForce {
         &self.force
     }
+    /// `(1, 1)`: both a displacement and a velocity, so that every error term
+    /// is excited (from `(1, 0)` Fox–Goodwin's second-order term vanishes and
+    /// its observed order came out 4; symplectic Euler's from `(0, 1)`).
     fn initial(&self) -> (f64, f64) {
-        (1.0, 0.0)
+        (1.0, 1.0)
     }
     /// `e^{At}·(x₀, v₀)`: under-, critically and over-damped alike (see
     /// [`exact_propagator`] with Ω = t√K, δ = tD).
