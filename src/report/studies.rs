@@ -173,14 +173,16 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
             .iter()
             .filter_map(|r| r.order.map(|o| format!("{} {o:.2}", r.method)))
             .collect();
+        let oscillator = scene.name() == "oscillator";
         figures.push(Figure {
             file: format!("convergence-{}.svg", scene.name()),
             title: format!("Convergence: {}", scene.name()),
             caption: format!(
-                "Largest position error over the run against Δt (five halvings), from a start that excites every error term \
-                 (the oscillator's (x₀, v₀) = (1, 1)); the least-squares slope is the observed order: {}. \
-                 Fox–Goodwin is second order although its period error is fourth order. Exact to round-off, so not drawn: {}.",
+                "Largest position error over the run against Δt (five halvings){}; the least-squares slope is the observed order: {}.{} \
+                 Exact to round-off, so not drawn: {}.",
+                if oscillator { ", from (x₀, v₀) = (1, 1), which excites every error term" } else { "" },
                 if orders.is_empty() { "none".into() } else { orders.join(", ") },
+                if oscillator { " Fox–Goodwin is second order although its period error is fourth order." } else { "" },
                 exact_list(methods, &results)
             ),
             svg: convergence_svg(&scene, methods, &results)?,
