@@ -761,3 +761,35 @@ fn spec_shape_errors_name_the_key_the_form_and_the_line() {
         assert_bad_input(&["check", path.to_str().unwrap()], message);
     }
 }
+
+#[test]
+fn an_svg_that_cannot_be_written_says_why() {
+    assert_bad_input(
+        &[
+            "converge",
+            "--scene",
+            "oscillator",
+            "-m",
+            "rk4",
+            "--svg",
+            "/proc/steplab.svg",
+        ],
+        "cannot create the staging file there",
+    );
+    let dir = std::env::temp_dir().join(format!("steplab-svg-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("c.svg");
+    let o = steplab(&[
+        "converge",
+        "--scene",
+        "oscillator",
+        "-m",
+        "rk4",
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+    // Nothing left behind but the figure.
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+}

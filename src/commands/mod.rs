@@ -89,19 +89,24 @@ pub(crate) fn opt_exact(x: Option<f64>) -> String {
     x.map_or_else(String::new, exact)
 }
 
+/// Writes one figure: to a staging file in the same folder, then renamed over
+/// the target (one file system, so the rename is atomic and cannot fail as a
+/// cross-device link).
 pub(crate) fn write_svg(path: &std::path::Path, svg: &str) -> Result<(), Failure> {
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "figure.svg".into());
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(std::path::Path::new("."));
-    steplab::report::write_atomically(dir, &[(name, svg.to_string())]).map_err(|e| {
+    let staging = path.with_file_name(format!(".{name}.steplab-{}", std::process::id()));
+    let fail = |what: &str, e: std::io::Error| {
         Failure::input(format!(
-            "cannot write '{}': {e} (choose another --svg path)",
+            "cannot write '{}': {what}: {e} (choose another --svg path)",
             path.display()
         ))
+    };
+    std::fs::write(&staging, svg).map_err(|e| fail("cannot create the staging file there", e))?;
+    std::fs::rename(&staging, path).map_err(|e| {
+        let _ = std::fs::remove_file(&staging);
+        fail("cannot put the file in place", e)
     })
 }
