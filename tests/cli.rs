@@ -1,15 +1,10 @@
 //! The command line: limits as the theory gives them, `check` exit codes, bad
 //! input (one line on stderr, exit 2, no panic), deterministic output.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod support;
 
-fn steplab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_steplab"))
-        .args(args)
-        .output()
-        .expect("run steplab")
-}
+use std::process::Output;
+use support::{steplab, temp_file};
 
 fn stdout(o: &Output) -> String {
     String::from_utf8(o.stdout.clone()).unwrap()
@@ -17,14 +12,6 @@ fn stdout(o: &Output) -> String {
 
 fn stderr(o: &Output) -> String {
     String::from_utf8(o.stderr.clone()).unwrap()
-}
-
-fn temp_file(name: &str, text: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("steplab-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
 }
 
 /// Bad input: exit 2, exactly one line on stderr that says `error`, nothing on stdout.

@@ -2,23 +2,9 @@
 //! malformed file and out-of-range parameter refused with exit 2 and the
 //! field named; `family` and the new `check` quantities.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod support;
 
-fn steplab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_steplab"))
-        .args(args)
-        .output()
-        .expect("run steplab")
-}
-
-fn temp_file(name: &str, text: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("steplab-files-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
-}
+use support::{steplab, temp_file};
 
 fn assert_refused(args: &[&str], mentions: &[&str]) {
     let o = steplab(args);
