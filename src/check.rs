@@ -26,8 +26,8 @@ use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
 use crate::analysis::{
-    Class, LimitOptions, Limits, amplification_matrix, classify_matrix, limits, one_step_map,
-    rho_infinity, spectral_radius_at,
+    Class, LimitOptions, Limits, SCALED_MAX, amplification_matrix, classify_matrix, limits,
+    one_step_map, rho_infinity, spectral_radius_at,
 };
 use crate::analysis::{DEFAULT_MAX, DEFAULT_TOLERANCE, Limit};
 use crate::method::{Integrator, Method};
@@ -327,8 +327,15 @@ pub fn parse_spec(text: &str, file: &str) -> Result<CheckSpec, SpecFileError> {
         )),
     };
     let tolerance = positive(&raw.tolerance, "tolerance", DEFAULT_CHECK_TOLERANCE)?;
+    let max = positive(&raw.max, "max", DEFAULT_MAX)?;
+    if max > SCALED_MAX {
+        return Err(at(
+            raw.max.as_ref().map(|s| s.span()),
+            "'max' is above 1e8, the largest Ω or δ steplab analyses (every method is at its Ω → ∞ limit there): give at most 1e8".into(),
+        ));
+    }
     let options = LimitOptions {
-        max: positive(&raw.max, "max", DEFAULT_MAX)?,
+        max,
         tolerance: positive(&raw.rho_tolerance, "rho_tolerance", DEFAULT_TOLERANCE)?,
         ..LimitOptions::default()
     };
@@ -398,15 +405,13 @@ pub fn parse_spec(text: &str, file: &str) -> Result<CheckSpec, SpecFileError> {
                 delta,
                 value,
             } = *p.get_ref();
-            if !(omega.is_finite()
-                && omega >= 0.0
-                && delta.is_finite()
-                && delta >= 0.0
+            if !((0.0..=SCALED_MAX).contains(&omega)
+                && (0.0..=SCALED_MAX).contains(&delta)
                 && value.is_finite())
             {
                 return Err(at(
                     Some(p.span()),
-                    "key 'spectral_radius': expected { omega = W, delta = D, value = X } with W, D ≥ 0".into(),
+                    "key 'spectral_radius': expected { omega = W, delta = D, value = X } with 0 ≤ W, D ≤ 1e8".into(),
                 ));
             }
             push(

@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use steplab::analysis::{DEFAULT_MAX, DEFAULT_TOLERANCE};
+use steplab::analysis::{DEFAULT_MAX, DEFAULT_TOLERANCE, SCALED_MAX};
 use steplab::method::Method;
 
 /// How time integrators for particle motion behave: stability and monotone
@@ -123,11 +123,11 @@ pub struct EigArgs {
     /// hht-alpha:alpha=-0.1, or a file method rk:FILE.toml / partitioned:FILE.toml.
     #[arg(long, short, value_name = "M", value_parser = parse_method)]
     pub method: Method,
-    /// Ω = Δt·√K, ≥ 0.
-    #[arg(long, value_name = "W", value_parser = non_negative_finite, allow_negative_numbers = true)]
+    /// Ω = Δt·√K, from 0 to 1e8 (past 1e8 every method is at its Ω → ∞ limit).
+    #[arg(long, value_name = "W", value_parser = scaled, allow_negative_numbers = true)]
     pub omega: f64,
-    /// δ = Δt·D, ≥ 0.
-    #[arg(long, value_name = "D", default_value_t = 0.0, value_parser = non_negative_finite, allow_negative_numbers = true)]
+    /// δ = Δt·D, from 0 to 1e8.
+    #[arg(long, value_name = "D", default_value_t = 0.0, value_parser = scaled, allow_negative_numbers = true)]
     pub delta: f64,
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
@@ -138,8 +138,9 @@ pub struct LimitsArgs {
     /// Method spec (repeatable); all built-in methods when omitted.
     #[arg(long, short, value_name = "M", value_parser = parse_method)]
     pub method: Vec<Method>,
-    /// Search limits up to X; beyond it a limit is reported as unbounded (JSON null).
-    #[arg(long, value_name = "X", default_value_t = DEFAULT_MAX, value_parser = positive_finite, allow_negative_numbers = true)]
+    /// Search limits up to X (at most 1e8); beyond it a limit is reported as
+    /// unbounded (JSON null).
+    #[arg(long, value_name = "X", default_value_t = DEFAULT_MAX, value_parser = positive_scaled, allow_negative_numbers = true)]
     pub max: f64,
     #[command(flatten)]
     pub tolerance: ToleranceArg,
@@ -152,10 +153,10 @@ pub struct SweepArgs {
     /// Method spec (repeatable, at least one).
     #[arg(long, short, value_name = "M", value_parser = parse_method, required = true)]
     pub method: Vec<Method>,
-    /// Range of Ω = Δt·√K, as A:B with 0 ≤ A ≤ B.
+    /// Range of Ω = Δt·√K, as A:B with 0 ≤ A ≤ B ≤ 1e8.
     #[arg(long, value_name = "A:B", default_value = "0:4", value_parser = parse_range, allow_hyphen_values = true)]
     pub omega: (f64, f64),
-    /// Range of δ = Δt·D, as A:B with 0 ≤ A ≤ B.
+    /// Range of δ = Δt·D, as A:B with 0 ≤ A ≤ B ≤ 1e8.
     #[arg(long, value_name = "A:B", default_value = "0:4", value_parser = parse_range, allow_hyphen_values = true)]
     pub delta: (f64, f64),
     /// Points per axis (N×N points in all), ≥ 1.
@@ -219,11 +220,11 @@ pub struct ReportArgs {
     /// Method spec (repeatable); all built-in methods when omitted.
     #[arg(long, short, value_name = "M", value_parser = parse_method)]
     pub method: Vec<Method>,
-    /// Upper end of Ω = Δt·√K on the plots.
-    #[arg(long, value_name = "W", default_value_t = 4.0, value_parser = positive_finite, allow_negative_numbers = true)]
+    /// Upper end of Ω = Δt·√K on the plots (at most 1e8).
+    #[arg(long, value_name = "W", default_value_t = 4.0, value_parser = positive_scaled, allow_negative_numbers = true)]
     pub omega_max: f64,
-    /// Upper end of δ = Δt·D on the plots.
-    #[arg(long, value_name = "D", default_value_t = 4.0, value_parser = positive_finite, allow_negative_numbers = true)]
+    /// Upper end of δ = Δt·D on the plots (at most 1e8).
+    #[arg(long, value_name = "D", default_value_t = 4.0, value_parser = positive_scaled, allow_negative_numbers = true)]
     pub delta_max: f64,
     /// Samples per axis of the stability maps (2 to 2000).
     #[arg(long, short, value_name = "N", default_value_t = 400, value_parser = clap::value_parser!(u32).range(2..=2000))]
@@ -264,8 +265,8 @@ pub struct FamilyArgs {
     /// Values per parameter range (2 to 1001).
     #[arg(long, short, value_name = "N", default_value_t = 11, value_parser = clap::value_parser!(u32).range(2..=1001))]
     pub points: u32,
-    /// Ω = Δt·√K at which period error and damping ratio are given.
-    #[arg(long, value_name = "W", default_value_t = 0.5, value_parser = positive_finite, allow_negative_numbers = true)]
+    /// Ω = Δt·√K at which period error and damping ratio are given (at most 1e8).
+    #[arg(long, value_name = "W", default_value_t = 0.5, value_parser = positive_scaled, allow_negative_numbers = true)]
     pub omega: f64,
     /// Also draw ρ∞, omega_stable, period error and damping ratio against the parameter as an SVG here.
     #[arg(long, value_name = "FILE")]
@@ -375,11 +376,30 @@ fn positive_finite(text: &str) -> Result<f64, String> {
     Ok(v)
 }
 
+/// Ω or δ: from 0 to [`SCALED_MAX`].
+fn scaled(text: &str) -> Result<f64, String> {
+    let v = non_negative_finite(text)?;
+    if v > SCALED_MAX {
+        return Err(format!(
+            "{text} is above 1e8, the largest Ω or δ steplab analyses (past it Ω² > 1/ε and every method is at its Ω → ∞ limit, ρ∞): give at most 1e8"
+        ));
+    }
+    Ok(v)
+}
+
+fn positive_scaled(text: &str) -> Result<f64, String> {
+    let v = scaled(text)?;
+    if v == 0.0 {
+        return Err(format!("{text} must be > 0"));
+    }
+    Ok(v)
+}
+
 fn parse_range(text: &str) -> Result<(f64, f64), String> {
     let (a, b) = text
         .split_once(':')
         .ok_or_else(|| format!("'{text}' is not a range: write A:B, e.g. 0:4"))?;
-    let (a, b) = (non_negative_finite(a)?, non_negative_finite(b)?);
+    let (a, b) = (scaled(a)?, scaled(b)?);
     if a > b {
         return Err(format!(
             "range {text} is reversed: write the smaller end first"

@@ -207,6 +207,8 @@ pub enum StepError {
     /// The force gives no Jacobian matrices ([`Force::jacobians`]), which a
     /// fully implicit stage system needs.
     NoJacobian,
+    /// The step produced a non-finite state (overflow) from a finite one.
+    Overflow,
 }
 
 impl fmt::Display for StepError {
@@ -223,6 +225,7 @@ impl fmt::Display for StepError {
                 f,
                 "the force model gives no Jacobian matrices, which a fully implicit tableau needs"
             ),
+            StepError::Overflow => write!(f, "the step overflows (a state entry is not finite)"),
         }
     }
 }

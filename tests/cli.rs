@@ -159,6 +159,16 @@ fn spec_file_errors_name_file_line_and_key() {
         ),
         ("empty.toml", "tolerance = 1e-9\n", "no expectations"),
         (
+            "max.toml",
+            "max = 1e308\n[[expect]]\nmethod = \"rk4\"\nomega_stable = 2\n",
+            "max.toml:1",
+        ),
+        (
+            "point.toml",
+            "[[expect]]\nmethod = \"rk4\"\nspectral_radius = { omega = 1e154, delta = 0, value = 1 }\n",
+            "1e8",
+        ),
+        (
             "nothing.toml",
             "[[expect]]\nmethod = \"rk4\"\n",
             "checks nothing",
@@ -779,4 +789,38 @@ fn an_svg_that_cannot_be_written_says_why() {
     assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
     // Nothing left behind but the figure.
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+}
+
+#[test]
+fn omega_and_delta_past_1e8_are_refused_everywhere_with_the_largest_accepted_value() {
+    let cases: &[&[&str]] = &[
+        &["eig", "-m", "rk4", "--omega", "1e308"],
+        &["eig", "-m", "symplectic-euler", "--omega", "1e154"],
+        &["eig", "-m", "rk4", "--omega", "1", "--delta", "1e200"],
+        &["limits", "-m", "backward-euler", "--max", "1e308"],
+        &["sweep", "-m", "backward-euler", "--omega", "0:1e308"],
+        &["sweep", "-m", "rk4", "--delta", "0:1.0000001e8"],
+        &["family", "newmark", "--omega", "1e9"],
+        &["report", "--omega-max", "1e9"],
+    ];
+    for args in cases {
+        assert_bad_input(args, "give at most 1e8");
+    }
+    // advise names the largest Δt for the given K (1e8/√K) or D (1e8/D).
+    assert_bad_input(
+        &["advise", "--k", "1e300", "--dt", "1e300"],
+        "--dt at most 1.000000e-142",
+    );
+    assert_bad_input(
+        &["advise", "--k", "1", "--d", "1e10", "--dt", "1"],
+        "--dt at most 0.01",
+    );
+    // 1e8 itself is accepted, and gives finite numbers.
+    let o = steplab(&["eig", "-m", "rk4", "--omega", "1e8", "--format", "json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(v["spectral_radius"].as_f64().unwrap().is_finite());
+    let o = steplab(&["limits", "-m", "backward-euler", "--max", "1e8"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("unbounded"));
 }

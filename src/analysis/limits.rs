@@ -73,6 +73,8 @@ impl Serialize for Limit {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LimitOptions {
     /// Search up to this value; beyond it a limit is [`Limit::Unbounded`].
+    /// Values above [`SCALED_MAX`](super::SCALED_MAX) (1e8) search to 1e8 (the
+    /// command line refuses them).
     pub max: f64,
     /// Tolerance of `ρ ≤ 1 + tol`.
     pub tolerance: f64,
@@ -111,7 +113,7 @@ pub struct Limits {
 /// Largest `s ≤ max` with `holds(s′, tol)` for all scanned `s′ ≤ s`, to
 /// [`BISECTION_RELATIVE`].
 fn boundary(holds: &impl Fn(f64, f64) -> bool, tol: f64, options: &LimitOptions) -> Limit {
-    let max = options.max;
+    let max = options.max.min(super::SCALED_MAX);
     if !holds(options.ladder_start, tol) {
         return Limit::Finite(0.0);
     }

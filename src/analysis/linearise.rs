@@ -137,7 +137,11 @@ pub fn amplification_matrix<M: Integrator + ?Sized>(
             g.entries[i][j] = *state.slot(row.slot);
         }
     }
-    Ok(g)
+    if g.entries.iter().flatten().all(|e| e.is_finite()) {
+        Ok(g)
+    } else {
+        Err(StepError::Overflow)
+    }
 }
 
 /// `G(Ω_l, δ_l)` for `L` points at once, for a state of two components: the same

@@ -30,9 +30,9 @@ pub use linearise::{
     amplification_matrix_n,
 };
 pub use spectrum::{
-    Class, Eigenvalue, OMEGA_INFINITY, Spectrum, class_of, classify, classify_2x2, classify_matrix,
-    complex_pair, deciding_eigenvalues, exact_eigenvalues, period_and_damping, principal_pair,
-    rho_infinity, spectral_radius_at, spectrum, velocity_decay,
+    Class, Eigenvalue, OMEGA_INFINITY, SCALED_MAX, Spectrum, class_of, classify, classify_2x2,
+    classify_matrix, complex_pair, deciding_eigenvalues, exact_eigenvalues, period_and_damping,
+    principal_pair, rho_infinity, spectral_radius_at, spectrum, velocity_decay,
 };
 pub use sweep::{
     BuiltinSweep, ClassCounts, Grid, Interval, LANES, SweepPoint, classify_point, sweep,

@@ -305,7 +305,13 @@ pub fn velocity_decay<M: Integrator + ?Sized>(method: &M, delta: f64) -> f64 {
 
 /// The Ω at which [`rho_infinity`] evaluates the limit: `G(Ω)` is rational in
 /// Ω² and reaches its limit like Ω⁻², so at 1e8 it equals the limit to round-off.
-pub const OMEGA_INFINITY: f64 = 1e8;
+pub const OMEGA_INFINITY: f64 = SCALED_MAX;
+
+/// The largest Ω = Δt·√K and δ = Δt·D any analysis accepts (every command
+/// refuses larger ones): past 1e8, Ω² > 1/ε, `1 + Ω²` rounds to `Ω²` and every
+/// method is at its Ω → ∞ limit in double precision, so nothing new is learnt;
+/// far past it the steps overflow (an explicit s-stage step forms Ω^s).
+pub const SCALED_MAX: f64 = 1e8;
 
 /// `ρ∞ = lim ρ(G(Ω, 0))` as Ω → ∞ (unresolved stiff modes, Δt ≫ T): ρ of
 /// `G(`[`OMEGA_INFINITY`]`, 0)` with coalescing eigenvalues merged into their

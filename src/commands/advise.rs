@@ -2,7 +2,7 @@
 
 use std::io::Write;
 
-use steplab::analysis::advise;
+use steplab::analysis::{SCALED_MAX, advise};
 
 use super::{Failure, all_if_empty};
 use crate::cli::{AdviseArgs, Format};
@@ -11,6 +11,18 @@ use crate::output::{Table, num, opt, write_json};
 pub fn run(a: AdviseArgs, out: &mut impl Write) -> Result<(), Failure> {
     let omega = a.dt * a.k.sqrt();
     let delta = a.dt * a.d;
+    if omega > SCALED_MAX || delta > SCALED_MAX {
+        let (name, value, rate) = if omega > SCALED_MAX {
+            ("Ω = Δt·√K", omega, a.k.sqrt())
+        } else {
+            ("δ = Δt·D", delta, a.d)
+        };
+        return Err(Failure::input(format!(
+            "{name} = {} is above 1e8, the largest steplab analyses (every method is at its Ω → ∞ limit there): give --dt at most {}",
+            num(value),
+            num(SCALED_MAX / rate)
+        )));
+    }
     let advice = advise(&all_if_empty(a.method), omega, delta, a.tolerance.tolerance);
     if a.format == Format::Json {
         return Ok(write_json(out, &advice)?);

@@ -28,7 +28,7 @@ fn list(ls: &[Eigenvalue]) -> String {
 pub fn run(a: EigArgs, out: &mut impl Write) -> Result<(), Failure> {
     let s = spectrum(&a.method, a.omega, a.delta).map_err(|e| {
         Failure::input(format!(
-            "{} cannot step at Ω = {}, δ = {}: {e} (at Ω beyond 1e154, K = Ω² overflows: give a smaller --omega)",
+            "{} cannot step at Ω = {}, δ = {}: {e} (give a smaller --omega or --delta)",
             a.method,
             num(a.omega),
             num(a.delta)

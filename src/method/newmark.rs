@@ -123,11 +123,27 @@ impl Integrator for Newmark {
     }
 }
 
-/// Newmark's position update with `a₊` eliminated, solved for `u = v₊`:
-/// `x₊ = x̂ + (βΔt/γ)·u` with `x̂ = x + Δt(1 − β/γ)·v + Δt²(γ/2 − β)/γ·a`, and
-/// `u = b + s·f(x₊, u, t + Δt)`, where `a` is the acceleration the update
-/// carries and `(b, s)` say how the balance weights the new force (Newmark:
-/// `b = v + Δt(1 − γ)·a`, `s = γΔt`; the α family weights old and new).
+/// Newmark's position update with `a₊` eliminated, solved for the unknown
+/// `u = v₊ + c·a + (γ/β − 1)·v` with `c = Δt(γ/2 − β)/β`:
+///
+/// ```text
+/// x₊ = x + (βΔt/γ)·u,   v₊ = u − c·a − (γ/β − 1)·v,
+/// u = b + c·a + (γ/β − 1)·v + s·f(x₊, v₊, t + Δt)
+/// ```
+///
+/// where `a` is the acceleration the update carries and `(b, s)` say how the
+/// balance weights the new force (Newmark: `b = v + Δt(1 − γ)·a`, `s = γΔt`;
+/// the α family weights old and new).
+///
+/// Why this unknown: at large stiffness `x₊` is small (down to |x|/Ω²) and `a`
+/// is large (Ω²·|x|). In any form `x₊ = x̂ + (βΔt/γ)·v₊` with the `v` and `a`
+/// terms in the predictor `x̂`, `x₊` is a difference of numbers of size 1 (or
+/// Ω²) and carries an absolute error ε (or ε·Ω²); multiplied by G's large
+/// entries that moved ρ∞ of β = 0.3025, γ = 1/2 to 0.907 (exact: 1) at Ω = 1e8.
+/// Here `x₊` comes out of the solve with a relative error. The price is a
+/// cancellation in `v₊` of terms of size γ/β: about log₁₀(γ/β) digits, none
+/// for the named members (γ/β ≤ 6). β = 0 (explicit) keeps the predictor form,
+/// where nothing is solved for.
 pub(crate) fn solve_for_velocity<V: Vector, F: Force<V>>(
     force: &F,
     state: &State<V>,
@@ -136,17 +152,34 @@ pub(crate) fn solve_for_velocity<V: Vector, F: Force<V>>(
     dt: f64,
     (b, s): (&V, f64),
 ) -> Result<StageSolution<V>, StepError> {
+    let (x_hat, v_hat, b, guess) = if beta > 0.0 {
+        let c = dt * (0.5 * gamma - beta) / beta;
+        let r = gamma / beta - 1.0;
+        (
+            state.x.clone(),
+            a.scaled(-c).plus(&[(-r, &state.v)]),
+            b.plus(&[(c, a), (r, &state.v)]),
+            state.v.plus(&[(dt + c, a), (r, &state.v)]),
+        )
+    } else {
+        (
+            state.x.plus(&[
+                (dt * (1.0 - beta / gamma), &state.v),
+                (dt * dt * (0.5 * gamma - beta) / gamma, a),
+            ]),
+            state.v.zeros_like(),
+            b.clone(),
+            state.v.plus(&[(dt, a)]),
+        )
+    };
     let stage = ImplicitStage {
-        x_hat: &state.x.plus(&[
-            (dt * (1.0 - beta / gamma), &state.v),
-            (dt * dt * (0.5 * gamma - beta) / gamma, a),
-        ]),
+        x_hat: &x_hat,
         cx: beta * dt / gamma,
-        v_hat: &state.v.zeros_like(),
+        v_hat: &v_hat,
         cv: 1.0,
-        b,
+        b: &b,
         s,
         t: state.t + dt,
     };
-    stage.solve(force, state.v.plus(&[(dt, a)]))
+    stage.solve(force, guess)
 }
