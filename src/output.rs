@@ -57,34 +57,21 @@ impl Table {
         Ok(())
     }
 
-    /// RFC 4180 CSV.
+    /// RFC 4180 CSV (fields quoted where needed, `\n` line ends).
     pub fn write_csv(&self, out: &mut impl Write) -> io::Result<()> {
-        writeln!(
-            out,
-            "{}",
-            self.headers
-                .iter()
-                .map(|h| csv_cell(h))
-                .collect::<Vec<_>>()
-                .join(",")
-        )?;
+        let mut w = csv_writer(out);
+        w.write_record(&self.headers)?;
         for r in &self.rows {
-            writeln!(
-                out,
-                "{}",
-                r.iter().map(|c| csv_cell(c)).collect::<Vec<_>>().join(",")
-            )?;
+            w.write_record(r)?;
         }
-        Ok(())
+        w.flush()
     }
 }
 
-pub fn csv_cell(cell: &str) -> String {
-    if cell.contains([',', '"', '\n']) {
-        format!("\"{}\"", cell.replace('"', "\"\""))
-    } else {
-        cell.to_string()
-    }
+/// An RFC 4180 writer (the `csv` crate: quotes fields with `,`, `"` or line
+/// breaks, doubles quotes) over `out`.
+pub fn csv_writer<W: Write>(out: W) -> csv::Writer<W> {
+    csv::WriterBuilder::new().from_writer(out)
 }
 
 /// Pretty JSON and a final newline.

@@ -824,3 +824,54 @@ fn omega_and_delta_past_1e8_are_refused_everywhere_with_the_largest_accepted_val
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stdout(&o).contains("unbounded"));
 }
+
+#[test]
+fn every_csv_output_is_rfc4180_with_rows_as_wide_as_the_header() {
+    // A spec with commas in its name must be one quoted field everywhere.
+    let m = "newmark:beta=0.3,gamma=0.6";
+    let cases: &[&[&str]] = &[
+        &["methods", "-m", m, "--format", "csv"],
+        &["eig", "-m", m, "--omega", "1", "--format", "csv"],
+        &["limits", "-m", m, "--format", "csv"],
+        &["sweep", "-m", m, "-r", "3", "--format", "csv"],
+        &[
+            "advise", "--k", "4", "--dt", "0.1", "-m", m, "--format", "csv",
+        ],
+        &[
+            "family", "newmark", "--gamma", "0.5:0.6", "-p", "2", "--format", "csv",
+        ],
+        &[
+            "simulate",
+            "--scene",
+            "oscillator",
+            "-m",
+            m,
+            "--steps",
+            "3",
+            "--format",
+            "csv",
+        ],
+        &[
+            "converge",
+            "--scene",
+            "oscillator",
+            "-m",
+            m,
+            "--format",
+            "csv",
+        ],
+    ];
+    for args in cases {
+        let o = steplab(args);
+        assert_eq!(o.status.code(), Some(0), "{args:?}: {}", stderr(&o));
+        let mut reader = csv::ReaderBuilder::new().from_reader(&o.stdout[..]);
+        let width = reader.headers().unwrap().len();
+        let mut rows = 0;
+        for record in reader.records() {
+            let record = record.unwrap_or_else(|e| panic!("{args:?}: {e}"));
+            assert_eq!(record.len(), width, "{args:?}: {record:?}");
+            rows += 1;
+        }
+        assert!(rows > 0, "{args:?}: no rows");
+    }
+}

@@ -40,6 +40,12 @@ impl From<io::Error> for Failure {
     }
 }
 
+impl From<csv::Error> for Failure {
+    fn from(e: csv::Error) -> Self {
+        io::Error::from(e).into()
+    }
+}
+
 /// Runs a command; `Ok` carries the exit code (0, or 1 when `check` finds a failure).
 pub fn run(command: Command) -> Result<u8, Failure> {
     let stdout = io::stdout();

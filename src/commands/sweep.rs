@@ -7,7 +7,7 @@ use steplab::analysis::{self, BuiltinSweep, Grid, Interval, SweepPoint};
 
 use super::Failure;
 use crate::cli::{SweepArgs, SweepFormat};
-use crate::output::{Table, csv_cell, exact, write_json};
+use crate::output::{Table, csv_writer, exact, write_json};
 
 const MAX_GRID_BYTES: usize = 4 << 30;
 /// Points a summary sweep may classify (about three minutes at 50 M points/s).
@@ -73,21 +73,29 @@ pub fn run(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
             t.write_table(out)?;
         }
         SweepFormat::Csv => {
-            writeln!(out, "method,omega,delta,class,spectral_radius,det")?;
+            let mut w = csv_writer(&mut *out);
+            w.write_record([
+                "method",
+                "omega",
+                "delta",
+                "class",
+                "spectral_radius",
+                "det",
+            ])?;
             for m in &a.method {
-                let name = csv_cell(&m.name());
+                let name = m.name();
                 for p in sweeper.points(m) {
-                    writeln!(
-                        out,
-                        "{name},{},{},{},{},{}",
-                        exact(p.omega),
-                        exact(p.delta),
+                    w.write_record([
+                        name.as_str(),
+                        &exact(p.omega),
+                        &exact(p.delta),
                         p.class.name(),
-                        exact(p.spectral_radius),
-                        exact(p.det)
-                    )?;
+                        &exact(p.spectral_radius),
+                        &exact(p.det),
+                    ])?;
                 }
             }
+            w.flush()?;
         }
         SweepFormat::Json => {
             #[derive(Serialize)]
