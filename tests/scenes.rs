@@ -210,3 +210,36 @@ fn damped_oscillator_exact_in_all_three_regimes() {
         );
     }
 }
+
+#[test]
+fn chain_implicit_step_solves_its_equations_in_both_solver_branches() {
+    use steplab::method::Integrator;
+    use steplab::model::{DVector, Force};
+    use steplab::scene::ChainForce;
+    let n = 300;
+    let force = ChainForce { k: 400.0, d: 0.3 };
+    let x = DVector((0..n).map(|i| ((i * 7919) % 13) as f64 / 13.0 - 0.5).collect());
+    let v = DVector((0..n).map(|i| ((i * 104_729) % 11) as f64 / 11.0 - 0.5).collect());
+    // The tridiagonal system itself, by its definition y − cx·a_x(y) − cv·a_v(y) = r
+    // (a linear force, so ∂a/∂x·y = a(y, 0) and ∂a/∂v·y = a(0, y)), for a
+    // diagonally dominant (cx > 0: Thomas) and a non-dominant (cx < 0: dense LU) case.
+    let zero = DVector(vec![0.0; n]);
+    for (cx, cv) in [(0.01, 0.1), (-0.01, 0.0)] {
+        let y = force.solve_linearised(&x, &v, 0.0, cx, cv, &v).unwrap();
+        let (ax, av) = (force.accel(&y, &zero, 0.0), force.accel(&zero, &y, 0.0));
+        let residual = (0..n)
+            .map(|i| (y.0[i] - cx * ax.0[i] - cv * av.0[i] - v.0[i]).abs())
+            .fold(0.0, f64::max);
+        assert!(residual < 1e-12, "cx = {cx}: residual {residual}");
+    }
+    // One backward-Euler step satisfies x₊ = x + Δt·v₊, v₊ = v + Δt·a(x₊, v₊).
+    let dt = 0.05;
+    let be = m("backward-euler");
+    let mut s = be.start(&force, x.clone(), v.clone(), 0.0, dt);
+    be.step(&force, &mut s, dt).unwrap();
+    let a = force.accel(&s.x, &s.v, dt);
+    for i in 0..n {
+        assert!((s.x.0[i] - x.0[i] - dt * s.v.0[i]).abs() < 1e-13);
+        assert!((s.v.0[i] - v.0[i] - dt * a.0[i]).abs() < 1e-12);
+    }
+}

@@ -41,8 +41,11 @@ impl Force<DVector> for ChainForce {
                 .collect(),
         )
     }
-    /// `((1 + cv·d)·I − cx·k·T)·y = r` with `T` the tridiagonal (1, −2, 1): the
-    /// whole chain at once, by faer's LU with partial pivoting.
+    /// `((1 + cv·d)·I − cx·k·T)·y = r` with `T` the tridiagonal (1, −2, 1):
+    /// diagonal `b = 1 + cv·d + 2cx·k`, off-diagonals `c = −cx·k`. When the
+    /// matrix is strictly diagonally dominant (`|b| > 2|c|`, every implicit
+    /// method here with `cx, cv ≥ 0`) the Thomas algorithm solves it in O(N)
+    /// without pivoting, stably; otherwise faer's dense LU with partial pivoting.
     fn solve_linearised(
         &self,
         _x: &DVector,
@@ -53,17 +56,19 @@ impl Force<DVector> for ChainForce {
         r: &DVector,
     ) -> Result<DVector, StepError> {
         let n = r.0.len();
-        let m = Mat::<f64>::from_fn(n, n, |i, j| {
-            let t = match i.abs_diff(j) {
-                0 => -2.0,
-                1 => 1.0,
+        let (b, c) = (1.0 + cv * self.d + 2.0 * cx * self.k, -cx * self.k);
+        let y = if b.abs() > 2.0 * c.abs() {
+            tridiagonal_solve(b, c, &r.0)
+        } else {
+            let m = Mat::<f64>::from_fn(n, n, |i, j| match i.abs_diff(j) {
+                0 => b,
+                1 => c,
                 _ => 0.0,
-            };
-            (if i == j { 1.0 + cv * self.d } else { 0.0 }) - cx * self.k * t
-        });
-        let mut rhs = Mat::<f64>::from_fn(n, 1, |i, _| r.0[i]);
-        m.partial_piv_lu().solve_in_place(rhs.as_mut());
-        let y: Vec<f64> = (0..n).map(|i| rhs[(i, 0)]).collect();
+            });
+            let mut rhs = Mat::<f64>::from_fn(n, 1, |i, _| r.0[i]);
+            m.partial_piv_lu().solve_in_place(rhs.as_mut());
+            (0..n).map(|i| rhs[(i, 0)]).collect()
+        };
         if y.iter().all(|c| c.is_finite()) {
             Ok(DVector(y))
         } else {
@@ -87,6 +92,28 @@ impl Force<DVector> for ChainForce {
     fn is_velocity_free(&self) -> bool {
         self.d == 0.0
     }
+}
+
+/// Solves the symmetric tridiagonal Toeplitz system with diagonal `b` and
+/// off-diagonals `c` for right-hand side `r` (Thomas algorithm: forward
+/// elimination, back substitution).
+fn tridiagonal_solve(b: f64, c: f64, r: &[f64]) -> Vec<f64> {
+    let n = r.len();
+    let mut y = r.to_vec();
+    let mut upper = vec![0.0; n];
+    let mut pivot = b;
+    for i in 0..n {
+        if i > 0 {
+            pivot = b - c * upper[i - 1];
+            y[i] -= c * y[i - 1];
+        }
+        upper[i] = c / pivot;
+        y[i] /= pivot;
+    }
+    for i in (0..n.saturating_sub(1)).rev() {
+        y[i] -= upper[i] * y[i + 1];
+    }
+    y
 }
 
 /// A chain of `n` particles, started in its lowest mode's shape plus a kick of
