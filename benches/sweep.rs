@@ -22,6 +22,7 @@ fn rate(method: &Method, grid: &Grid) -> f64 {
                 BuiltinSweep {
                     grid,
                     tol: DEFAULT_TOLERANCE,
+                    row_done: &|| {},
                 }
                 .counts(black_box(method)),
             );

@@ -275,16 +275,12 @@ pub struct FamilyArgs {
     pub format: Format,
 }
 
-/// A scene and its parameters.
+/// The part of `--scene`'s help that every scene command shares.
+const SCENE_HELP: &str = "Errors are max-norms over the components; the orbit (GM = 1, semi-major axis 1, period 2π) starts at perihelion x₀ = (1 − e, 0) with v₀ = (0, √((1 + e)/(1 − e))), for e = 0.6 x₀ = (0.4, 0), v₀ = (0, 2).";
+
+/// A scene's parameters (the scene itself is chosen by each command's `--scene`).
 #[derive(Debug, Args)]
 pub struct SceneArgs {
-    /// projectile, oscillator, damped, orbit, chain or fireworks (work-precision
-    /// and converge take the first four: they have exact solutions). Errors are
-    /// max-norms over the components; the orbit (GM = 1, semi-major axis 1,
-    /// period 2π) starts at perihelion x₀ = (1 − e, 0) with v₀ = (0, √((1 + e)/(1 − e))),
-    /// for e = 0.6 x₀ = (0.4, 0), v₀ = (0, 2).
-    #[arg(long, value_name = "NAME", value_parser = clap::builder::PossibleValuesParser::new(steplab::scene::SCENE_NAMES))]
-    pub scene: String,
     /// Stiffness K (oscillator, damped; spring stiffness of chain).
     #[arg(long, value_name = "K", default_value_t = 1.0, value_parser = positive_finite, allow_negative_numbers = true)]
     pub k: f64,
@@ -304,8 +300,11 @@ pub struct SceneArgs {
 
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
+    /// projectile, oscillator, damped, orbit, chain or fireworks.
+    #[arg(long, value_name = "NAME", long_help = format!("projectile, oscillator, damped, orbit, chain or fireworks. {SCENE_HELP}"), value_parser = clap::builder::PossibleValuesParser::new(steplab::scene::SCENE_NAMES))]
+    pub scene: String,
     #[command(flatten)]
-    pub scene: SceneArgs,
+    pub params: SceneArgs,
     /// Method spec.
     #[arg(long, short, value_name = "M", value_parser = parse_method)]
     pub method: Method,
@@ -321,8 +320,11 @@ pub struct SimulateArgs {
 
 #[derive(Debug, Args)]
 pub struct StudyArgs {
+    /// projectile, oscillator, damped or orbit: the scenes with an exact solution.
+    #[arg(long, value_name = "NAME", long_help = format!("projectile, oscillator, damped or orbit: the scenes with an exact solution to measure errors against. {SCENE_HELP}"), value_parser = clap::builder::PossibleValuesParser::new(steplab::scene::EXACT_SCENE_NAMES))]
+    pub scene: String,
     #[command(flatten)]
-    pub scene: SceneArgs,
+    pub params: SceneArgs,
     /// Method spec (repeatable); all built-in methods when omitted.
     #[arg(long, short, value_name = "M", value_parser = parse_method)]
     pub method: Vec<Method>,

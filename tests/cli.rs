@@ -672,8 +672,14 @@ fn simulate_converge_and_work_precision_from_the_command_line() {
         ],
         "> 0",
     );
-    assert_bad_input(&["converge", "--scene", "fireworks"], "no exact solution");
-    assert_bad_input(&["work-precision", "--scene", "chain"], "no exact solution");
+    assert_bad_input(
+        &["converge", "--scene", "fireworks"],
+        "[possible values: projectile, oscillator, damped, orbit]",
+    );
+    assert_bad_input(
+        &["work-precision", "--scene", "chain"],
+        "[possible values: projectile, oscillator, damped, orbit]",
+    );
 }
 
 #[test]

@@ -100,6 +100,7 @@ fn eig_and_sweep_agree_on_the_critical_line() {
         let points = BuiltinSweep {
             grid: &grid,
             tol: 1e-12,
+            row_done: &|| {},
         }
         .points(&m);
         for i in 1..n {

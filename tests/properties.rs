@@ -358,6 +358,7 @@ fn sweeps_in_lanes_equal_point_by_point_analysis() {
         let lanes = BuiltinSweep {
             grid: &grid,
             tol: 1e-12,
+            row_done: &|| {},
         }
         .points(&method);
         assert_eq!(lanes, sweep(&method, &grid, 1e-12));

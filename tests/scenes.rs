@@ -218,8 +218,16 @@ fn chain_implicit_step_solves_its_equations_in_both_solver_branches() {
     use steplab::scene::ChainForce;
     let n = 300;
     let force = ChainForce { k: 400.0, d: 0.3 };
-    let x = DVector((0..n).map(|i| ((i * 7919) % 13) as f64 / 13.0 - 0.5).collect());
-    let v = DVector((0..n).map(|i| ((i * 104_729) % 11) as f64 / 11.0 - 0.5).collect());
+    let x = DVector(
+        (0..n)
+            .map(|i| ((i * 7919) % 13) as f64 / 13.0 - 0.5)
+            .collect(),
+    );
+    let v = DVector(
+        (0..n)
+            .map(|i| ((i * 104_729) % 11) as f64 / 11.0 - 0.5)
+            .collect(),
+    );
     // The tridiagonal system itself, by its definition y − cx·a_x(y) − cv·a_v(y) = r
     // (a linear force, so ∂a/∂x·y = a(y, 0) and ∂a/∂v·y = a(0, y)), for a
     // diagonally dominant (cx > 0: Thomas) and a non-dominant (cx < 0: dense LU) case.

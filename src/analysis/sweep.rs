@@ -225,18 +225,41 @@ const BLANK: SweepPoint = SweepPoint {
 
 /// Every point of the grid, δ-major (row `j` holds δ_j and all Ω_i).
 pub fn sweep<M: Integrator + ?Sized>(method: &M, grid: &Grid, tol: f64) -> Vec<SweepPoint> {
+    sweep_with_progress(method, grid, tol, &|| {})
+}
+
+/// [`sweep`], calling `row_done` after each row (from any thread).
+pub fn sweep_with_progress<M: Integrator + ?Sized>(
+    method: &M,
+    grid: &Grid,
+    tol: f64,
+    row_done: &(dyn Fn() + Sync),
+) -> Vec<SweepPoint> {
     let n = grid.resolution;
     let mut points = vec![BLANK; n * n];
     points
         .par_chunks_mut(n.max(1))
         .enumerate()
-        .for_each(|(j, row)| sweep_row(method, grid, j, tol, row));
+        .for_each(|(j, row)| {
+            sweep_row(method, grid, j, tol, row);
+            row_done();
+        });
     points
 }
 
 /// How many points of the grid fall in each class; memory per thread is one
 /// row, allocated once per task, not per point.
 pub fn sweep_counts<M: Integrator + ?Sized>(method: &M, grid: &Grid, tol: f64) -> ClassCounts {
+    sweep_counts_with_progress(method, grid, tol, &|| {})
+}
+
+/// [`sweep_counts`], calling `row_done` after each row (from any thread).
+pub fn sweep_counts_with_progress<M: Integrator + ?Sized>(
+    method: &M,
+    grid: &Grid,
+    tol: f64,
+    row_done: &(dyn Fn() + Sync),
+) -> ClassCounts {
     let n = grid.resolution;
     (0..n)
         .into_par_iter()
@@ -244,6 +267,7 @@ pub fn sweep_counts<M: Integrator + ?Sized>(method: &M, grid: &Grid, tol: f64) -
             || (ClassCounts::default(), vec![BLANK; n]),
             |(counts, mut row), j| {
                 sweep_row(method, grid, j, tol, &mut row);
+                row_done();
                 (row.iter().fold(counts, |c, p| c.add(p.class)), row)
             },
         )
@@ -259,6 +283,8 @@ pub struct BuiltinSweep<'a> {
     pub grid: &'a Grid,
     /// Round-off tolerance.
     pub tol: f64,
+    /// Called after each row (for a progress bar).
+    pub row_done: &'a (dyn Fn() + Sync),
 }
 
 impl BuiltinSweep<'_> {
@@ -268,7 +294,7 @@ impl BuiltinSweep<'_> {
         impl MethodVisitor for Points<'_> {
             type Output = Vec<SweepPoint>;
             fn visit<M: Integrator>(self, m: &M) -> Vec<SweepPoint> {
-                sweep(m, self.0.grid, self.0.tol)
+                sweep_with_progress(m, self.0.grid, self.0.tol, self.0.row_done)
             }
         }
         method.visit(Points(self))
@@ -280,7 +306,7 @@ impl BuiltinSweep<'_> {
         impl MethodVisitor for Counts<'_> {
             type Output = ClassCounts;
             fn visit<M: Integrator>(self, m: &M) -> ClassCounts {
-                sweep_counts(m, self.0.grid, self.0.tol)
+                sweep_counts_with_progress(m, self.0.grid, self.0.tol, self.0.row_done)
             }
         }
         method.visit(Counts(self))

@@ -11,6 +11,8 @@ mod simulate;
 mod study;
 mod sweep;
 
+use indicatif::{ProgressBar, ProgressStyle};
+use std::io::IsTerminal;
 use std::io::{self, BufWriter, Write};
 
 use steplab::method::Method;
@@ -43,6 +45,23 @@ impl From<io::Error> for Failure {
 impl From<csv::Error> for Failure {
     fn from(e: csv::Error) -> Self {
         io::Error::from(e).into()
+    }
+}
+
+/// A progress bar of `len` units on stderr for a person watching a long
+/// command; hidden when stderr is not a terminal (pipes, CI) or the work is
+/// not `long`, so output stays clean.
+pub(crate) fn progress_bar(len: u64, long: bool, message: &'static str) -> ProgressBar {
+    if long && io::stderr().is_terminal() {
+        let bar = ProgressBar::new(len);
+        if let Ok(style) = ProgressStyle::with_template("{msg} {wide_bar} {pos}/{len} ({eta} left)")
+        {
+            bar.set_style(style);
+        }
+        bar.set_message(message);
+        bar
+    } else {
+        ProgressBar::hidden()
     }
 }
 

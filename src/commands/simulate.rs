@@ -8,7 +8,7 @@ use steplab::scene::{
     BuiltinScene, Chain, Fireworks, FireworksOptions, Orbit, Oscillator, Projectile,
 };
 
-use super::Failure;
+use super::{Failure, progress_bar};
 use crate::cli::{Format, SceneArgs, SimulateArgs};
 use crate::output::{Table, num, opt, write_json};
 
@@ -18,14 +18,14 @@ enum SceneChoice {
     Fireworks(FireworksOptions),
 }
 
-fn scene_of(a: &SceneArgs) -> Result<SceneChoice, Failure> {
+fn scene_of(name: &str, a: &SceneArgs) -> Result<SceneChoice, Failure> {
     let no_damping = |name: &str| match a.d {
         Some(d) if d != 0.0 => Err(Failure::input(format!(
             "--scene {name} has no damping: use --scene damped (or leave out --d)"
         ))),
         _ => Ok(()),
     };
-    Ok(match a.scene.as_str() {
+    Ok(match name {
         "projectile" => SceneChoice::Builtin(BuiltinScene::Projectile(Projectile::default())),
         "oscillator" => {
             no_damping("oscillator")?;
@@ -49,12 +49,11 @@ fn scene_of(a: &SceneArgs) -> Result<SceneChoice, Failure> {
     })
 }
 
-pub(crate) fn studied_scene(a: &SceneArgs) -> Result<BuiltinScene, Failure> {
-    match scene_of(a)? {
+pub(crate) fn studied_scene(name: &str, a: &SceneArgs) -> Result<BuiltinScene, Failure> {
+    match scene_of(name, a)? {
         SceneChoice::Builtin(BuiltinScene::Chain(_)) | SceneChoice::Fireworks(_) => {
             Err(Failure::input(format!(
-                "--scene {} has no exact solution to measure errors against: choose projectile, oscillator, damped or orbit",
-                a.scene
+                "--scene {name} has no exact solution to measure errors against: choose projectile, oscillator, damped or orbit"
             )))
         }
         SceneChoice::Builtin(s) => Ok(s),
@@ -62,14 +61,16 @@ pub(crate) fn studied_scene(a: &SceneArgs) -> Result<BuiltinScene, Failure> {
 }
 
 pub fn run(a: SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
-    let (key_values, json) = match scene_of(&a.scene)? {
+    let (key_values, json) = match scene_of(&a.scene, &a.params)? {
         SceneChoice::Builtin(scene) => {
             let dt = a.dt.unwrap_or_else(|| scene.default_dt());
             let steps = a.steps.map_or_else(
                 || steplab::scene::steps_to(scene.study_time(), dt),
                 |s| s as usize,
             );
-            let r = scene.run(&a.method, dt, steps);
+            let bar = progress_bar(steps as u64, steps >= 1 << 22, "simulating");
+            let r = scene.run_with_progress(&a.method, dt, steps, &|n| bar.set_position(n as u64));
+            bar.finish_and_clear();
             let list = |v: &[f64]| v.iter().map(|c| num(*c)).collect::<Vec<_>>().join(" ");
             let rows: Vec<(&str, String)> = vec![
                 ("scene", scene.name().into()),

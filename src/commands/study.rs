@@ -8,7 +8,7 @@ use crate::cli::{Format, StudyArgs};
 use crate::output::{Table, exact, num, opt, write_json};
 
 pub fn work_precision(a: StudyArgs, out: &mut impl Write) -> Result<(), Failure> {
-    let scene = studied_scene(&a.scene)?;
+    let scene = studied_scene(&a.scene, &a.params)?;
     let methods = all_if_empty(a.method);
     let points: Vec<Vec<steplab::scene::WorkPoint>> = methods
         .iter()
@@ -64,7 +64,7 @@ pub fn work_precision(a: StudyArgs, out: &mut impl Write) -> Result<(), Failure>
 }
 
 pub fn converge(a: StudyArgs, out: &mut impl Write) -> Result<(), Failure> {
-    let scene = studied_scene(&a.scene)?;
+    let scene = studied_scene(&a.scene, &a.params)?;
     let methods = all_if_empty(a.method);
     let results: Vec<steplab::scene::Convergence> =
         methods.iter().map(|m| scene.convergence(m)).collect();

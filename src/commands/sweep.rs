@@ -5,7 +5,7 @@ use std::io::Write;
 use serde::Serialize;
 use steplab::analysis::{self, BuiltinSweep, Grid, Interval, SweepPoint};
 
-use super::Failure;
+use super::{Failure, progress_bar};
 use crate::cli::{SweepArgs, SweepFormat};
 use crate::output::{Table, csv_writer, exact, write_json};
 
@@ -47,9 +47,14 @@ pub fn run(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
         },
         resolution: n,
     };
+    // Rows of all methods; worth a bar from a few seconds of work.
+    let work = points.saturating_mul(a.method.len());
+    let bar = progress_bar((n * a.method.len()) as u64, work >= 100_000_000, "sweeping");
+    let row_done = || bar.inc(1);
     let sweeper = BuiltinSweep {
         grid: &grid,
         tol: a.tolerance.tolerance,
+        row_done: &row_done,
     };
     match a.format {
         SweepFormat::Summary => {
@@ -122,5 +127,6 @@ pub fn run(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
             write_json(out, &sweeps)?;
         }
     }
+    bar.finish_and_clear();
     Ok(())
 }

@@ -51,6 +51,7 @@ fn map(ctx: &Context, method: &Method, limits: &Limits) -> Draw<Figure> {
     let points = BuiltinSweep {
         grid: &grid,
         tol: o.tolerance,
+        row_done: &|| {},
     }
     .points(method);
     let name = method.name();

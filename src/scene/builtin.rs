@@ -3,7 +3,7 @@
 use std::fmt;
 
 use super::{Chain, Convergence, Orbit, Oscillator, Projectile, Run, WorkPoint};
-use super::{convergence, halving, run, work_precision};
+use super::{convergence, halving, run, run_with_progress, work_precision};
 use crate::method::Integrator;
 
 /// A built-in scene with its parameters.
@@ -18,6 +18,9 @@ pub enum BuiltinScene {
     /// Chain of springs.
     Chain(Chain),
 }
+
+/// The scenes with an exact solution (what `converge` and `work-precision` measure against).
+pub const EXACT_SCENE_NAMES: [&str; 4] = ["projectile", "oscillator", "damped", "orbit"];
 
 /// The scene names, as `--scene` takes them.
 pub const SCENE_NAMES: [&str; 6] = [
@@ -102,6 +105,17 @@ impl BuiltinScene {
     /// Runs a method.
     pub fn run<M: Integrator>(&self, method: &M, dt: f64, steps: usize) -> Run {
         with_scene!(self, s => run(s, method, dt, steps))
+    }
+
+    /// [`run`](Self::run) with a progress callback ([`run_with_progress`]).
+    pub fn run_with_progress<M: Integrator>(
+        &self,
+        method: &M,
+        dt: f64,
+        steps: usize,
+        progress: &dyn Fn(usize),
+    ) -> Run {
+        with_scene!(self, s => run_with_progress(s, method, dt, steps, progress))
     }
 
     /// The observed order of a method ([`convergence`]).

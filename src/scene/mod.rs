@@ -14,7 +14,7 @@ use std::time::Instant;
 
 use serde::Serialize;
 
-pub use builtin::{BuiltinScene, SCENE_NAMES};
+pub use builtin::{BuiltinScene, EXACT_SCENE_NAMES, SCENE_NAMES};
 pub use chain::{Chain, ChainForce, step_limit as chain_step_limit};
 pub use fireworks::{Fireworks, FireworksOptions, Particles, SplitMix64, step_particles};
 pub use orbit::{KeplerForce, Orbit};
@@ -122,6 +122,21 @@ fn worst(a: Option<f64>, b: f64) -> Option<f64> {
 
 /// Runs `steps` steps of `dt`, observing after every step.
 pub fn run<S: Scene, M: Integrator>(scene: &S, method: &M, dt: f64, steps: usize) -> Run {
+    run_with_progress(scene, method, dt, steps, &|_| {})
+}
+
+/// Steps between two calls of [`run_with_progress`]'s `progress`.
+pub const PROGRESS_STRIDE: usize = 1 << 12;
+
+/// [`run`], calling `progress(steps taken)` every [`PROGRESS_STRIDE`] steps
+/// (for a progress bar; not called at all for shorter runs).
+pub fn run_with_progress<S: Scene, M: Integrator>(
+    scene: &S,
+    method: &M,
+    dt: f64,
+    steps: usize,
+    progress: &dyn Fn(usize),
+) -> Run {
     let counted = Counted::new(scene.force());
     let start = Instant::now();
     let (x0, v0) = scene.initial();
@@ -138,6 +153,9 @@ pub fn run<S: Scene, M: Integrator>(scene: &S, method: &M, dt: f64, steps: usize
             break;
         }
         taken = n;
+        if n % PROGRESS_STRIDE == 0 {
+            progress(n);
+        }
         // Observation is bookkeeping, not the method's work: not counted.
         observed = method.observe(scene.force(), &state, dt);
         let (x, v) = &observed;
