@@ -80,8 +80,12 @@ fn limits_json_gives_every_method_as_the_theory_does() {
                 );
             } else {
                 let v = v.as_f64().unwrap_or_else(|| panic!("{name} {key}: {v}"));
+                // Bisection to 1e-12 relative, plus the shift by the round-off
+                // tolerance, tol/|slope| of the crossing root: the slowest here is
+                // Newmark γ = 1/2's (1 − δ/2)/(1 + δ/2) at δ = 2, slope −1/4.
+                let shift = 4.0 * steplab::analysis::DEFAULT_TOLERANCE;
                 assert!(
-                    (v - t).abs() <= 1e-9 * t.max(1.0),
+                    (v - t).abs() <= 1e-12 * t.max(1.0) + shift,
                     "{name} {key}: {v} vs theory {t}"
                 );
             }

@@ -24,7 +24,7 @@ fn value(l: Limit) -> f64 {
 fn assert_limit(l: Limit, expected: f64, what: &str) {
     let v = value(l);
     assert!(
-        (v - expected).abs() <= 1e-9 * expected.max(1.0),
+        (v - expected).abs() <= 1e-12 * expected.max(1.0),
         "{what}: measured {v}, theory {expected}"
     );
 }
@@ -303,22 +303,22 @@ fn rho_far_outside_matches_the_stability_polynomials() {
     assert!(relative_eq!(
         rho(&m("rk4"), omega, 0.0),
         taylor(z, 4).norm(),
-        max_relative = 1e-9
+        max_relative = 1e-12
     ));
     assert!(relative_eq!(
         rho(&m("rk3"), omega, 0.0),
         taylor(z, 3).norm(),
-        max_relative = 1e-9
+        max_relative = 1e-12
     ));
     assert!(relative_eq!(
         rho(&m("symplectic-euler"), omega, 0.0),
         common::symplectic_rho(omega),
-        max_relative = 1e-9
+        max_relative = 1e-12
     ));
     assert!(relative_eq!(
         rho(&m("leapfrog"), omega, 0.0),
         common::symplectic_rho(omega),
-        max_relative = 1e-9
+        max_relative = 1e-12
     ));
 }
 

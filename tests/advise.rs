@@ -1,0 +1,113 @@
+//! `advise`'s ranking where the right answer is known from theory: stability
+//! limits in closed form, the order of accuracy at small Ω, and monotone
+//! decay of an overdamped motion.
+
+use steplab::analysis::{Advice, DEFAULT_TOLERANCE, advise};
+use steplab::method::{Integrator, Method};
+
+fn rank(advice: &Advice, name: &str) -> usize {
+    advice
+        .verdicts
+        .iter()
+        .position(|v| v.method == name)
+        .unwrap_or_else(|| panic!("{name} not judged"))
+}
+
+fn order(name: &str) -> u32 {
+    let m: Method = name.parse().unwrap();
+    m.info().order.unwrap_or(0)
+}
+
+#[test]
+fn past_a_stability_limit_a_method_is_unstable_and_ranks_below_every_stable_one() {
+    // Ω = 2.5, δ = 0: the closed-form limits Ω < 2 (symplectic Euler, leapfrog,
+    // central difference, Störmer–Verlet), √3 (rk3), √6 (Fox–Goodwin), 0
+    // (forward Euler) are passed; 2√2 (rk4), 2√3 (linear acceleration) and the
+    // unconditionally stable methods are not.
+    let advice = advise(&Method::builtin(), 2.5, 0.0, DEFAULT_TOLERANCE);
+    let unstable = [
+        "forward-euler",
+        "symplectic-euler",
+        "leapfrog",
+        "central-difference",
+        "stormer-verlet",
+        "velocity-verlet",
+        "rk3",
+        "fox-goodwin",
+    ];
+    let stable = [
+        "rk4",
+        "linear-acceleration",
+        "backward-euler",
+        "trapezoidal",
+        "newmark-average-acceleration",
+        "implicit-midpoint",
+        "gauss-legendre-2",
+        "bdf2",
+        "bathe",
+    ];
+    for name in unstable {
+        assert!(
+            !advice.verdicts[rank(&advice, name)].stable,
+            "{name} at Ω = 2.5"
+        );
+    }
+    for name in stable {
+        assert!(
+            advice.verdicts[rank(&advice, name)].stable,
+            "{name} at Ω = 2.5"
+        );
+    }
+    let last_stable = stable.iter().map(|n| rank(&advice, n)).max().unwrap();
+    let first_unstable = unstable.iter().map(|n| rank(&advice, n)).min().unwrap();
+    assert!(last_stable < first_unstable);
+}
+
+#[test]
+fn at_small_omega_the_fourth_order_methods_come_first() {
+    // Ω = 0.05: every method but forward Euler is stable, and the one-step error
+    // is O(Ω^{p+1}): fourth-order methods must lead, first-order ones trail.
+    let advice = advise(&Method::builtin(), 0.05, 0.0, DEFAULT_TOLERANCE);
+    let top = &advice.verdicts[0];
+    assert!(order(&top.method) >= 4, "recommended {}", top.method);
+    let fourth: Vec<usize> = ["rk4", "gauss-legendre-2", "forest-ruth", "yoshida4"]
+        .iter()
+        .map(|n| rank(&advice, n))
+        .collect();
+    let first: Vec<usize> = ["backward-euler", "symplectic-euler", "symplectic-euler-b"]
+        .iter()
+        .map(|n| rank(&advice, n))
+        .collect();
+    assert!(
+        fourth.iter().max() < first.iter().min(),
+        "{fourth:?} vs {first:?}"
+    );
+    // Forward Euler: ρ = √(1 + Ω²) > 1, so last.
+    assert_eq!(rank(&advice, "forward-euler"), advice.verdicts.len() - 1);
+}
+
+#[test]
+fn overdamped_motion_recommends_a_monotone_method_over_the_trapezoidal_rule() {
+    // Ω = 1, δ = 10: the exact motion decays without oscillating (δ > 2Ω).
+    // Backward Euler maps the real roots μ of μ² + 10μ + 1 to 1/(1 − μ) ∈ (0, 1):
+    // monotone. The trapezoidal rule maps μ ≈ −9.9 to (1 + μ/2)/(1 − μ/2) < 0:
+    // stable but oscillating, so wrong in kind. Explicit methods need δ < 2.
+    let advice = advise(&Method::builtin(), 1.0, 10.0, DEFAULT_TOLERANCE);
+    assert!(!advice.exact_oscillates);
+    let top = &advice.verdicts[0];
+    assert!(
+        top.stable && top.monotone && top.qualitatively_right,
+        "{}",
+        top.method
+    );
+    let be = &advice.verdicts[rank(&advice, "backward-euler")];
+    assert!(be.monotone && be.qualitatively_right);
+    let tr = &advice.verdicts[rank(&advice, "trapezoidal")];
+    assert!(tr.stable && !tr.monotone && !tr.qualitatively_right);
+    assert!(rank(&advice, "backward-euler") < rank(&advice, "trapezoidal"));
+    for name in ["forward-euler", "symplectic-euler", "leapfrog", "rk4"] {
+        let v = &advice.verdicts[rank(&advice, name)];
+        assert!(!v.stable, "{name} at δ = 10");
+        assert!(rank(&advice, name) > rank(&advice, "trapezoidal"));
+    }
+}
