@@ -3,8 +3,16 @@ baseline for the speed target in the README (python3 benches/numpy_sweep.py).
 
 G is built the same way (the step applied to the basis vectors, on whole
 arrays of Ω and δ at once), eigenvalues in closed form, three classes."""
+import sys
 import time
-import numpy as np
+
+try:
+    import numpy as np
+except ImportError:
+    sys.exit(
+        "benches/numpy_sweep.py needs numpy: python3 -m venv /tmp/np && "
+        "/tmp/np/bin/pip install numpy && /tmp/np/bin/python benches/numpy_sweep.py"
+    )
 
 N = 2000
 TOL = 1e-12
