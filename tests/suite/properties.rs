@@ -2,7 +2,7 @@
 //! preservation, Newmark(1/4, 1/2) = trapezoidal, period error and damping in
 //! closed form, measured cost, and the n-dimensional path through faer.
 
-mod common;
+use crate::common;
 
 use approx::relative_eq;
 

@@ -12,12 +12,16 @@ pub fn steplab(args: &[&str]) -> Output {
         .expect("run steplab")
 }
 
-/// A file with `text` in a temporary folder of this test binary and process.
+/// A file with `text` in a temporary folder of this test binary, process and thread.
 pub fn temp_file(name: &str, text: &str) -> PathBuf {
+    // One folder per test thread: files of one test sit together (a spec and
+    // the method files it names), and tests running at once cannot collide.
+    let thread = format!("{:?}", std::thread::current().id());
     let dir = std::env::temp_dir().join(format!(
-        "steplab-{}-{}",
+        "steplab-{}-{}-{}",
         env!("CARGO_CRATE_NAME"),
-        std::process::id()
+        std::process::id(),
+        thread.trim_start_matches("ThreadId(").trim_end_matches(')')
     ));
     std::fs::create_dir_all(&dir).unwrap();
     let p = dir.join(name);

@@ -2,9 +2,7 @@
 //! malformed file and out-of-range parameter refused with exit 2 and the
 //! field named; `family` and the new `check` quantities.
 
-mod support;
-
-use support::{steplab, temp_file};
+use crate::support::{steplab, temp_file};
 
 fn assert_refused(args: &[&str], mentions: &[&str]) {
     let o = steplab(args);

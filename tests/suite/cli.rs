@@ -1,10 +1,8 @@
 //! The command line: limits as the theory gives them, `check` exit codes, bad
 //! input (one line on stderr, exit 2, no panic), deterministic output.
 
-mod support;
-
+use crate::support::{steplab, temp_file};
 use std::process::Output;
-use support::{steplab, temp_file};
 
 fn stdout(o: &Output) -> String {
     String::from_utf8(o.stdout.clone()).unwrap()
@@ -63,7 +61,7 @@ fn limits_json_gives_every_method_as_the_theory_does() {
         ("fox-goodwin", 6f64.sqrt(), inf, 2.0),
     ];
     let rows = rows.as_array().unwrap();
-    // The notes' methods come first; the other families are checked in tests/families.rs.
+    // The notes' methods come first; the other families are checked in tests/suite/families.rs.
     assert!(rows.len() > theory.len());
     for (row, (name, w, ds, dm)) in rows.iter().zip(theory) {
         assert_eq!(row["method"], name);

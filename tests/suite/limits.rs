@@ -1,11 +1,11 @@
 //! Stability and monotone limits against closed forms (seed notes and the
 //! stability polynomials), and both sides of every boundary.
 
-mod common;
+use crate::common;
 
 use approx::relative_eq;
 
-use common::{root, taylor};
+use crate::common::{root, taylor};
 use num_complex::Complex64;
 use steplab::analysis::{
     Limit, LimitOptions, amplification_matrix, eigenvalues_2x2, is_monotone, is_stable, limit_of,
@@ -21,10 +21,14 @@ fn value(l: Limit) -> f64 {
     l.value().expect("finite limit")
 }
 
+/// Bisection to 1e-12 relative plus the shift by the round-off tolerance,
+/// tol/|slope| of the crossing root; the slowest crossing here is Newmark
+/// γ = 1/2's (1 − δ/2)/(1 + δ/2) through 0 at δ = 2, slope −1/4.
 fn assert_limit(l: Limit, expected: f64, what: &str) {
     let v = value(l);
+    let shift = 4.0 * steplab::analysis::DEFAULT_TOLERANCE;
     assert!(
-        (v - expected).abs() <= 1e-12 * expected.max(1.0),
+        (v - expected).abs() <= 1e-12 * expected.max(1.0) + shift,
         "{what}: measured {v}, theory {expected}"
     );
 }

@@ -7,7 +7,7 @@
 //! λ = ρe^{±iθ}. Points within 1e-9 of a boundary are skipped; both sides of
 //! every boundary are required to occur.
 
-mod common;
+use crate::common;
 
 use num_complex::Complex64;
 use steplab::analysis::{Class, spectrum};

@@ -3,9 +3,7 @@
 //! equations (not from the step code), closed forms for ρ∞, stability
 //! thresholds and stability polynomials, and observed orders.
 
-mod common;
-
-use common::{mat_mul, root, solve_dense};
+use crate::common::{mat_mul, root, solve_dense};
 use num_complex::Complex64;
 use steplab::analysis::{
     Limit, LimitOptions, amplification_matrix, limits, rho_infinity, spectral_radius_at, spectrum,

@@ -4,9 +4,7 @@
 //! and explicit ones likewise. References are the textbook characteristic
 //! polynomials λ² − A₁λ + A₂, written here in forms without cancellation.
 
-mod common;
-
-use common::{newmark_rho, rho_quadratic, symplectic_rho};
+use crate::common::{newmark_rho, rho_quadratic, symplectic_rho};
 use steplab::analysis::{amplification_matrix, spectral_radius_at};
 use steplab::method::Method;
 
