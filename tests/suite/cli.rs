@@ -198,6 +198,14 @@ fn bad_input_is_one_line_and_exit_2() {
             "gamma",
         ),
         (
+            &["eig", "--method", "rk", "--omega", "1"],
+            "needs a file: rk:FILE.toml",
+        ),
+        (
+            &["eig", "--method", "partitioned", "--omega", "1"],
+            "needs a file: partitioned:FILE.toml",
+        ),
+        (
             &[
                 "eig",
                 "--method",

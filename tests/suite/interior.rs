@@ -141,6 +141,10 @@ fn symplectic_euler_parabola_and_monotone_band_off_the_axes() {
     // Monotone needs d = 1 − δ ≥ 0: just above δ = 1 no point is monotone, and
     // below it the monotone band τ² ≥ 4d, τ ≥ 0 is reached at small Ω.
     for w in [0.01, 0.05, 0.1] {
+        // At δ = 1 exactly the roots are 0 and 1 − Ω²: real and non-negative,
+        // so monotone, although round-off may put the 0 at ±ε.
+        let c = spectrum(&se, w, 1.0).unwrap().class;
+        assert_eq!(c, Class::StableMonotone, "Ω = {w}, δ = 1: a root at 0");
         let c = spectrum(&se, w, 1.0 + 1e-6).unwrap().class;
         assert_eq!(c, Class::StableOscillating, "Ω = {w}, δ just above 1");
         let c = spectrum(&se, w, 1.0 - 1e-3).unwrap().class;
