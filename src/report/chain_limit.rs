@@ -14,11 +14,13 @@ use crate::scene::{Chain, chain_step_limit};
 pub const SIZES: [usize; 8] = [1, 2, 3, 4, 6, 8, 12, 16];
 
 pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
-    // A coarser scan than the default: each point is a 2N × 2N eigenproblem.
+    // A coarser scan than the default: each point is a 2N × 2N eigenproblem,
+    // and the explicit methods drawn are stable on one interval [0, Ω_stable)
+    // of the imaginary axis, so no band can be stepped over.
     let options = LimitOptions {
         max: 10.0,
-        ladder_start: 1e-3,
-        ladder_ratio: 1.05,
+        ladder_start: 1e-2,
+        ladder_ratio: 1.25,
         tolerance: ctx.options.tolerance,
     };
     let finite: Vec<(Method, f64)> = ctx

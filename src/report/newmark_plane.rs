@@ -43,7 +43,12 @@ pub fn figures(ctx: &Context) -> Draw<Vec<Figure>> {
     let options = LimitOptions {
         max: MAX,
         tolerance: ctx.options.tolerance,
-        ..LimitOptions::default()
+        // A coarser scan than the default (1e-8 by 2 %): Newmark's stable set on
+        // the undamped oscillator is one interval [0, Ω_crit) (closed form,
+        // 1/√(γ/2 − β)), so no band can be stepped over, and 7680 cells cost
+        // a fifth of the time.
+        ladder_start: 1e-3,
+        ladder_ratio: 1.05,
     };
     let (nb, ng) = CELLS;
     let (db, dg) = (
