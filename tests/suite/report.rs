@@ -172,10 +172,28 @@ fn measured_polygon_areas_follow_det_g_to_the_n() {
             );
         }
     }
-    // And the prediction is the theory: det G = 1 + Ω² for forward Euler.
-    let fe: Method = "forward-euler".parse().unwrap();
-    let (n, _, predicted) = *steplab::report::area_ratios(&fe).last().unwrap();
-    assert!((predicted - (1.0f64 + 0.25 * 0.25).powi(n as i32)).abs() < 1e-12);
+    // And the measured areas are the theory's, from det G in closed form at
+    // Ω = 0.25: 1 + Ω² (forward Euler), 1/(1 + Ω²) (backward Euler), 1
+    // (symplectic Euler, trapezoidal), |R(iΩ)|² with R the degree-4 Taylor
+    // polynomial (rk4).
+    let w2 = 0.25f64 * 0.25;
+    let rk4 = (1.0 - w2 / 2.0 + w2 * w2 / 24.0).powi(2) + (0.25 * (1.0 - w2 / 6.0)).powi(2);
+    for (m, det) in [
+        ("forward-euler", 1.0 + w2),
+        ("backward-euler", 1.0 / (1.0 + w2)),
+        ("symplectic-euler", 1.0),
+        ("trapezoidal", 1.0),
+        ("rk4", rk4),
+    ] {
+        let method: Method = m.parse().unwrap();
+        for (n, measured, _) in steplab::report::area_ratios(&method) {
+            let theory = det.powi(n as i32);
+            assert!(
+                (measured / theory - 1.0).abs() < 1e-11,
+                "{m} after {n} steps: measured {measured}, theory {theory}"
+            );
+        }
+    }
 }
 
 #[test]
