@@ -35,6 +35,6 @@ pub use spectrum::{
     principal_pair, rho_infinity, spectral_radius_at, spectrum, velocity_decay,
 };
 pub use sweep::{
-    BuiltinSweep, ClassCounts, Grid, Interval, LANES, SweepPoint, classify_point, sweep,
-    sweep_counts,
+    BLOCK_ROWS, BuiltinSweep, ClassCounts, Grid, Interval, LANES, SweepPoint, classify_point,
+    sweep, sweep_blocks, sweep_counts,
 };

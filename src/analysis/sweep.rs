@@ -247,6 +247,35 @@ pub fn sweep_with_progress<M: Integrator + ?Sized>(
     points
 }
 
+/// Rows per block of [`sweep_blocks`]: enough to keep both cores busy, small
+/// enough that a 4000 × 4000 sweep holds 64 rows (10 MB), not 640 MB.
+pub const BLOCK_ROWS: usize = 64;
+
+/// Every point of the grid, δ-major, handed to `sink` a block of
+/// [`BLOCK_ROWS`] rows at a time, in order (the rows of a block computed in
+/// parallel): for streaming output, memory one block regardless of N.
+/// Stops at the first error `sink` returns.
+pub fn sweep_blocks<M: Integrator + ?Sized, E>(
+    method: &M,
+    grid: &Grid,
+    tol: f64,
+    row_done: &(dyn Fn() + Sync),
+    sink: &mut dyn FnMut(&[SweepPoint]) -> Result<(), E>,
+) -> Result<(), E> {
+    let n = grid.resolution;
+    let mut block = vec![BLANK; n * BLOCK_ROWS.min(n.max(1))];
+    for first in (0..n).step_by(BLOCK_ROWS) {
+        let rows = BLOCK_ROWS.min(n - first);
+        let points = &mut block[..rows * n];
+        points.par_chunks_mut(n).enumerate().for_each(|(r, row)| {
+            sweep_row(method, grid, first + r, tol, row);
+            row_done();
+        });
+        sink(points)?;
+    }
+    Ok(())
+}
+
 /// How many points of the grid fall in each class; memory per thread is one
 /// row, allocated once per task, not per point.
 pub fn sweep_counts<M: Integrator + ?Sized>(method: &M, grid: &Grid, tol: f64) -> ClassCounts {
@@ -298,6 +327,26 @@ impl BuiltinSweep<'_> {
             }
         }
         method.visit(Points(self))
+    }
+
+    /// Every point in blocks of rows, as [`sweep_blocks`].
+    pub fn blocks<E>(
+        &self,
+        method: &Method,
+        sink: &mut dyn FnMut(&[SweepPoint]) -> Result<(), E>,
+    ) -> Result<(), E> {
+        struct Blocks<'a, 'b, E> {
+            sweep: &'a BuiltinSweep<'a>,
+            sink: &'b mut dyn FnMut(&[SweepPoint]) -> Result<(), E>,
+        }
+        impl<E> MethodVisitor for Blocks<'_, '_, E> {
+            type Output = Result<(), E>;
+            fn visit<M: Integrator>(self, m: &M) -> Result<(), E> {
+                let s = self.sweep;
+                sweep_blocks(m, s.grid, s.tol, s.row_done, self.sink)
+            }
+        }
+        method.visit(Blocks { sweep: self, sink })
     }
 
     /// Points per class, as [`sweep_counts`].

@@ -21,12 +21,13 @@ pub fn run(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
         ));
     }
     let points = n.saturating_mul(n);
-    let stored = a.format != SweepFormat::Summary;
+    // JSON holds every point; CSV streams them.
+    let stored = a.format == SweepFormat::Json;
     let bytes = points.saturating_mul(size_of::<SweepPoint>());
     if stored && bytes > MAX_GRID_BYTES {
         let largest = ((MAX_GRID_BYTES / size_of::<SweepPoint>()) as f64).sqrt() as usize;
         return Err(Failure::input(format!(
-            "--resolution {n} would hold {} GiB of points in memory: use --resolution ≤ {largest}, or --format summary",
+            "--resolution {n} would hold {} GiB of points in memory: use --resolution ≤ {largest}, or --format csv (streamed) or summary",
             bytes / (1 << 30)
         )));
     }
@@ -78,6 +79,7 @@ pub fn run(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
             t.write_table(out)?;
         }
         SweepFormat::Csv => {
+            // Streamed a block of rows at a time: memory does not grow with N².
             let mut w = csv_writer(&mut *out);
             w.write_record([
                 "method",
@@ -89,16 +91,19 @@ pub fn run(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
             ])?;
             for m in &a.method {
                 let name = m.name();
-                for p in sweeper.points(m) {
-                    w.write_record([
-                        name.as_str(),
-                        &exact(p.omega),
-                        &exact(p.delta),
-                        p.class.name(),
-                        &exact(p.spectral_radius),
-                        &exact(p.det),
-                    ])?;
-                }
+                sweeper.blocks(m, &mut |block| -> Result<(), csv::Error> {
+                    for p in block {
+                        w.write_record([
+                            name.as_str(),
+                            &exact(p.omega),
+                            &exact(p.delta),
+                            p.class.name(),
+                            &exact(p.spectral_radius),
+                            &exact(p.det),
+                        ])?;
+                    }
+                    Ok(())
+                })?;
             }
             w.flush()?;
         }

@@ -891,3 +891,42 @@ fn every_csv_output_is_rfc4180_with_rows_as_wide_as_the_header() {
         assert!(rows > 0, "{args:?}: no rows");
     }
 }
+
+#[test]
+fn csv_sweeps_stream_in_order_and_do_not_depend_on_the_thread_count() {
+    // 130 rows: two full blocks of 64 and a remainder of 2.
+    let args = [
+        "sweep", "-m", "rk4", "-m", "bdf2", "-r", "130", "--omega", "0:3", "--delta", "0:3",
+        "--format", "csv",
+    ];
+    let run = |threads: &str| {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_steplab"))
+            .args(args)
+            .env("RAYON_NUM_THREADS", threads)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        o.stdout
+    };
+    let (one, two) = (run("1"), run("2"));
+    assert!(one == two, "CSV bytes differ between 1 and 2 threads");
+    // In order: δ-major, then Ω, method by method — as the points of `sweep`.
+    let grid = steplab::analysis::Grid {
+        omega: steplab::analysis::Interval { lo: 0.0, hi: 3.0 },
+        delta: steplab::analysis::Interval { lo: 0.0, hi: 3.0 },
+        resolution: 130,
+    };
+    let mut reader = csv::Reader::from_reader(&one[..]);
+    let rows: Vec<csv::StringRecord> = reader.records().map(|r| r.unwrap()).collect();
+    assert_eq!(rows.len(), 2 * 130 * 130);
+    for (k, spec) in ["rk4", "bdf2"].iter().enumerate() {
+        let method: steplab::method::Method = spec.parse().unwrap();
+        let points = steplab::analysis::sweep(&method, &grid, 1e-12);
+        for (p, row) in points.iter().zip(&rows[k * 130 * 130..]) {
+            assert_eq!(&row[0], *spec);
+            assert_eq!(row[1].parse::<f64>().unwrap(), p.omega);
+            assert_eq!(row[2].parse::<f64>().unwrap(), p.delta);
+            assert_eq!(&row[3], p.class.name());
+        }
+    }
+}
