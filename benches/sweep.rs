@@ -33,6 +33,76 @@ fn rate(method: &Method, grid: &Grid) -> f64 {
     (grid.resolution * grid.resolution) as f64 / secs[RUNS / 2]
 }
 
+/// YARDSTICK, not used by the product: the closed-form classification of
+/// symplectic Euler, hand-written (τ = 2 − Ω² − δ, d = 1 − δ; stable and
+/// monotone decided from τ, d and the discriminant without square roots or
+/// divisions, counts in registers). It shows how far steplab's general path —
+/// the method's own step on basis vectors, then the eigenvalues — is from
+/// what this machine can do for the same answer. Returns the counts
+/// (unstable, oscillating, monotone).
+fn yardstick_symplectic_euler(grid: &Grid, tol: f64) -> [u64; 3] {
+    let n = grid.resolution;
+    let h = |iv: &Interval| {
+        if n > 1 {
+            (iv.hi - iv.lo) / (n - 1) as f64
+        } else {
+            0.0
+        }
+    };
+    let (hw, hd) = (h(&grid.omega), h(&grid.delta));
+    let one = 1.0 + tol;
+    let rows: Vec<[u64; 3]> = {
+        use rayon::prelude::*;
+        (0..n)
+            .into_par_iter()
+            .map(|j| {
+                let delta = grid.delta.lo + j as f64 * hd;
+                let det = 1.0 - delta;
+                let (mut unstable, mut monotone) = (0u64, 0u64);
+                for i in 0..n {
+                    let w = grid.omega.lo + i as f64 * hw;
+                    let half = 0.5 * (2.0 - w * w - delta);
+                    let disc = half * half - det;
+                    let real = disc >= 0.0;
+                    // Real roots: ρ = |τ|/2 + √disc ≤ 1 + tol; complex: ρ² = d.
+                    let edge = one - half.abs();
+                    let stable_real = edge >= 0.0 && disc <= edge * edge;
+                    let stable_complex = det <= one * one;
+                    let stable = if real { stable_real } else { stable_complex };
+                    // Monotone: real, smaller root τ/2 − √disc ≥ −tol.
+                    let low = half + tol;
+                    let mono = real & (low >= 0.0) & (disc <= low * low);
+                    unstable += u64::from(!stable);
+                    monotone += u64::from(stable & mono);
+                }
+                [unstable, n as u64 - unstable - monotone, monotone]
+            })
+            .collect()
+    };
+    rows.iter()
+        .fold([0; 3], |a, r| [a[0] + r[0], a[1] + r[1], a[2] + r[2]])
+}
+
+/// Median points per second of the yardstick.
+fn yardstick_rate(grid: &Grid) -> (f64, [u64; 3]) {
+    let mut counts = [0; 3];
+    let mut secs: Vec<f64> = (0..RUNS)
+        .map(|_| {
+            let start = Instant::now();
+            counts = black_box(yardstick_symplectic_euler(
+                black_box(grid),
+                DEFAULT_TOLERANCE,
+            ));
+            start.elapsed().as_secs_f64()
+        })
+        .collect();
+    secs.sort_by(f64::total_cmp);
+    (
+        (grid.resolution * grid.resolution) as f64 / secs[RUNS / 2],
+        counts,
+    )
+}
+
 fn main() {
     let grid = Grid {
         omega: Interval { lo: 0.0, hi: 4.0 },
@@ -45,20 +115,38 @@ fn main() {
         .unwrap();
     let threads = rayon::current_num_threads();
     println!("grid {RESOLUTION}×{RESOLUTION}, median of {RUNS} runs, million points per second");
+    let (reference, counts) = single.install(|| yardstick_rate(&grid));
+    let steplab_counts = BuiltinSweep {
+        grid: &grid,
+        tol: DEFAULT_TOLERANCE,
+        row_done: &|| {},
+    }
+    .counts(&"symplectic-euler".parse().unwrap());
     println!(
-        "{:<30} {:>12} {:>12}",
+        "yardstick (hand-written closed-form symplectic Euler, not steplab's path): {:.1} on 1 thread; counts {counts:?}, steplab's {:?}",
+        reference / 1e6,
+        [
+            steplab_counts.unstable,
+            steplab_counts.stable_oscillating,
+            steplab_counts.stable_monotone
+        ]
+    );
+    println!(
+        "{:<30} {:>12} {:>12} {:>14}",
         "method",
         "1 thread",
-        format!("{threads} threads")
+        format!("{threads} threads"),
+        "of yardstick"
     );
     for method in Method::builtin() {
         let one = single.install(|| rate(&method, &grid));
         let all = rate(&method, &grid);
         println!(
-            "{:<30} {:>12.1} {:>12.1}",
+            "{:<30} {:>12.1} {:>12.1} {:>14.3}",
             method.name(),
             one / 1e6,
-            all / 1e6
+            all / 1e6,
+            one / reference
         );
     }
 }
