@@ -2,6 +2,8 @@
 
 use std::io::Write;
 
+use rayon::prelude::*;
+
 use steplab::analysis::{LimitOptions, limits};
 use steplab::method::Method;
 
@@ -15,7 +17,8 @@ pub(crate) fn limits_table(
     format: Format,
     out: &mut impl Write,
 ) -> Result<(), Failure> {
-    let rows: Vec<_> = methods.iter().map(|m| limits(m, options)).collect();
+    // Methods in parallel (order kept): the 4×4 ones take tens of milliseconds each.
+    let rows: Vec<_> = methods.par_iter().map(|m| limits(m, options)).collect();
     if format == Format::Json {
         return Ok(write_json(out, &rows)?);
     }
