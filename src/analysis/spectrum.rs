@@ -288,17 +288,34 @@ pub fn spectral_radius_at<M: Integrator + ?Sized>(method: &M, omega: f64, delta:
 
 /// The velocity's decay per step on `a = −Dv` (K = 0) at `δ = Δt·D`: the
 /// root of `G(0, δ)` beside the rigid-body 1 (`det G` for a method on
-/// `(x, v)`; for larger states the deflated root closest to the exact `e^{−δ}`,
-/// its real part). NaN when the step fails.
+/// `(x, v)`). For larger states: at K = 0 nothing feeds back from positions,
+/// so the velocity's roots are those of `G` restricted to the components that
+/// are not positions (`v_n`, `a_n`, `v_{n−1}`); of these, the one of largest
+/// modulus (its real part) — the slowest velocity mode. (Nearest to the exact
+/// `e^{−δ}` picked HHT α = 0's redundant root 0 at δ = 3 instead of −0.2; the
+/// largest of all roots picked BDF2's position-history root 1/3 at δ = 5.)
+/// NaN when the step fails.
 pub fn velocity_decay<M: Integrator + ?Sized>(method: &M, delta: f64) -> f64 {
     amplification_matrix(method, 0.0, delta).map_or(f64::NAN, |g| {
         if g.size() == 2 {
             return g.det();
         }
-        let exact = (-delta).exp();
-        deflated_eigenvalues(&g)
+        let keep: Vec<usize> = (0..g.size())
+            .filter(|&i| !method.layout()[i].name.starts_with('x'))
+            .collect();
+        let roots = if keep.is_empty() {
+            deflated_eigenvalues(&g)
+        } else {
+            let rows: Vec<Vec<f64>> = keep
+                .iter()
+                .map(|&i| keep.iter().map(|&j| g[i][j]).collect())
+                .collect();
+            let rows: Vec<&[f64]> = rows.iter().map(Vec::as_slice).collect();
+            eigenvalues_of(&Amplification::from_rows(&rows))
+        };
+        roots
             .into_iter()
-            .min_by(|a, b| (a - exact).norm().total_cmp(&(b - exact).norm()))
+            .max_by(|a, b| a.norm().total_cmp(&b.norm()))
             .map_or(f64::NAN, |l| l.re)
     })
 }

@@ -142,7 +142,10 @@ fn symplectic_euler_parabola_and_monotone_band_off_the_axes() {
     // below it the monotone band τ² ≥ 4d, τ ≥ 0 is reached at small Ω.
     // Ω = δ = 1: τ = d = 0, G is nilpotent (both roots 0, the motion stops in
     // two steps): monotone, although round-off may put the roots at ±ε.
-    assert_eq!(spectrum(&se, 1.0, 1.0).unwrap().class, Class::StableMonotone);
+    assert_eq!(
+        spectrum(&se, 1.0, 1.0).unwrap().class,
+        Class::StableMonotone
+    );
     for w in [0.01, 0.05, 0.1] {
         // At δ = 1 exactly the roots are 0 and 1 − Ω²: real and non-negative,
         // so monotone, although round-off may put the 0 at ±ε.

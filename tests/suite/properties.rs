@@ -376,3 +376,65 @@ fn sweeps_in_lanes_equal_point_by_point_analysis() {
         }
     }
 }
+
+#[test]
+fn symplectic_euler_conserves_the_closed_form_quadratic() {
+    // G = [[1 − Ω², 1], [−Ω², 1]] keeps Q = Ω²x² − Ω²xv + v² (GᵀQG = Q by hand):
+    // the modified energy whose level sets bound its energy error.
+    let se = m("symplectic-euler");
+    for omega in [0.1, 0.5, 1.0, 1.9] {
+        let g = amplification_matrix(&se, omega, 0.0)
+            .unwrap()
+            .mat2()
+            .unwrap();
+        let q = steplab::analysis::invariant_quadratic(&g).expect("det 1, complex pair");
+        let w2 = omega * omega;
+        assert!(
+            (q[0][1] / q[0][0] + 0.5).abs() < 1e-12 && (q[1][0] / q[0][0] + 0.5).abs() < 1e-12,
+            "Ω = {omega}: {q:?}"
+        );
+        assert!(
+            (q[1][1] / q[0][0] - 1.0 / w2).abs() < 1e-12 / w2,
+            "Ω = {omega}: {q:?}"
+        );
+    }
+    // None where the step damps or amplifies (det ≠ 1).
+    for spec in ["backward-euler", "forward-euler", "rk4"] {
+        let g = amplification_matrix(&m(spec), 0.5, 0.0)
+            .unwrap()
+            .mat2()
+            .unwrap();
+        assert!(
+            steplab::analysis::invariant_quadratic(&g).is_none(),
+            "{spec}"
+        );
+    }
+}
+
+#[test]
+fn velocity_decay_of_a_larger_state_is_its_closed_form_root() {
+    // HHT with α = 0 is Newmark average acceleration with a carried
+    // acceleration (3×3 G): on a = −Dv the velocity decays by (1 − δ/2)/(1 + δ/2)
+    // per step, beside the rigid-body 1 and the redundant root 0.
+    let hht = m("hht-alpha:alpha=0");
+    for delta in [0.1, 0.5, 1.0, 3.0, 10.0] {
+        let r = steplab::analysis::velocity_decay(&hht, delta);
+        let want = (1.0 - 0.5 * delta) / (1.0 + 0.5 * delta);
+        assert!((r - want).abs() < 1e-12, "δ = {delta}: {r} vs {want}");
+    }
+    // BDF2 (4×4 G): (3/2 + δ)λ² − 2λ + 1/2 = 0 for the velocity; its principal
+    // root (2 + √(4 − 2a))/(2a), a = 3/2 + δ, real part 1/a once complex (δ > 1/2),
+    // beside x's history root 1/3.
+    let bdf2 = m("bdf2");
+    for delta in [0.1_f64, 0.3, 1.0, 5.0] {
+        let a = 1.5 + delta;
+        let disc = 4.0 - 2.0 * a;
+        let want = if disc >= 0.0 {
+            (2.0 + disc.sqrt()) / (2.0 * a)
+        } else {
+            1.0 / a
+        };
+        let r = steplab::analysis::velocity_decay(&bdf2, delta);
+        assert!((r - want).abs() < 1e-12, "BDF2 δ = {delta}: {r} vs {want}");
+    }
+}
