@@ -438,3 +438,97 @@ fn velocity_decay_of_a_larger_state_is_its_closed_form_root() {
         assert!((r - want).abs() < 1e-12, "BDF2 δ = {delta}: {r} vs {want}");
     }
 }
+
+#[test]
+fn exact_eigenvalues_and_the_principal_pair_follow_the_closed_forms() {
+    use steplab::analysis::{exact_eigenvalues, principal_pair};
+    // e^{−δ/2 ± i√(Ω² − δ²/4)} for an underdamped point, e^{−δ/2 ± √(δ²/4 − Ω²)} overdamped.
+    let [a, b] = exact_eigenvalues(0.8, 0.6);
+    let (re, im) = (
+        (-0.3f64).exp() * 0.55f64.sqrt().cos(),
+        (-0.3f64).exp() * 0.55f64.sqrt().sin(),
+    );
+    assert!((a.re - re).abs() < 1e-15 && (a.im - im).abs() < 1e-15 && (b.im + im).abs() < 1e-15);
+    let [a, b] = exact_eigenvalues(0.3, 1.0);
+    let r = (0.25f64 - 0.09).sqrt();
+    assert!((a.re - (-0.5 + r).exp()).abs() < 1e-15 || (b.re - (-0.5 + r).exp()).abs() < 1e-15);
+    // Generalized-α, ρ∞ = 0.5, at Ω = 0.1: the principal pair is the complex
+    // pair near e^{±0.1i}; the spurious root is the real one near −ρ∞·(…).
+    let ga = m("generalized-alpha:rho=0.5");
+    let s = spectrum(&ga, 0.1, 0.0).unwrap();
+    let all: Vec<Complex64> = s
+        .eigenvalues
+        .iter()
+        .map(|l| Complex64::new(l.re, l.im))
+        .collect();
+    assert_eq!(all.len(), 3);
+    // Any order in, the same split out.
+    for rotation in 0..all.len() {
+        let mut shuffled = all.clone();
+        shuffled.rotate_left(rotation);
+        let (principal, spurious) = principal_pair(&shuffled, 0.1, 0.0);
+        assert_eq!(principal.len(), 2);
+        assert_eq!(spurious.len(), 1);
+        for l in &principal {
+            assert!(
+                (l.im.abs() - 0.1).abs() < 1e-3 && (l.norm() - 1.0).abs() < 1e-3,
+                "{l}"
+            );
+        }
+        assert!(
+            spurious[0].im == 0.0 && spurious[0].re < 0.0,
+            "{}",
+            spurious[0]
+        );
+    }
+}
+
+#[test]
+fn on_the_critical_line_a_complex_numerical_pair_has_no_period_error() {
+    // δ = 2Ω: the exact motion is critically damped and has no period, so the
+    // period error is undefined even where the method's pair is complex
+    // (Wilson-θ 1.4 at Ω = 0.5, δ = 1); its damping ratio is still given.
+    let s = spectrum(&m("wilson-theta:theta=1.4"), 0.5, 1.0).unwrap();
+    assert!(s.damping_ratio.is_some());
+    assert_eq!(s.period_error, None);
+}
+
+#[test]
+fn deciding_eigenvalues_leave_out_one_rigid_body_root_at_k_0() {
+    use steplab::analysis::{deciding_eigenvalues, deflated_eigenvalues};
+    // Trapezoidal on a = −Dv: roots 1 (rigid) and (1 − δ/2)/(1 + δ/2).
+    let g = amplification_matrix(&m("trapezoidal"), 0.0, 1.0).unwrap();
+    let roots = deciding_eigenvalues(&g, 0.0);
+    assert_eq!(roots.len(), 1);
+    assert!((roots[0].re - 1.0 / 3.0).abs() < 1e-15);
+    // HHT α = 0 (x, v, a): the velocity root and the redundant 0 remain.
+    let g = amplification_matrix(&m("hht-alpha:alpha=0"), 0.0, 1.0).unwrap();
+    let mut roots: Vec<f64> = deflated_eigenvalues(&g).iter().map(|l| l.re).collect();
+    roots.sort_by(f64::total_cmp);
+    assert_eq!(roots.len(), 2);
+    assert!(
+        roots[0].abs() < 1e-12 && (roots[1] - 1.0 / 3.0).abs() < 1e-12,
+        "{roots:?}"
+    );
+    // Away from K = 0 nothing is left out.
+    assert_eq!(deciding_eigenvalues(&g, 0.5).len(), 3);
+}
+
+#[test]
+fn energy_error_bounds_of_symplectic_euler_are_the_closed_form_extremes() {
+    // Q = Ω²x² − Ω²xv + v² is conserved; E = (Ω²x² + v²)/2. On the ellipse
+    // through q₀ = (1, 0) (Q = Ω², E₀ = Ω²/2), E/E₀ ranges over the generalised
+    // eigenvalues μ of E w.r.t. Q (det(E − μQ) = 0 ⇒ 1/2 − μ = ±μΩ/2, so
+    // μ = 1/(2(1 ± Ω/2))) times Q₀/E₀ = 2: E/E₀ − 1 = 1/(1 ± Ω/2) − 1.
+    let omega: f64 = 0.5;
+    let w2 = omega * omega;
+    let q = [[w2, -0.5 * w2], [-0.5 * w2, 1.0]];
+    let e = [[0.5 * w2, 0.0], [0.0, 0.5]];
+    let (lo, hi) = steplab::analysis::energy_error_bounds(&q, &e, [1.0, 0.0]);
+    let (want_lo, want_hi) = (
+        1.0 / (1.0 + omega / 2.0) - 1.0,
+        1.0 / (1.0 - omega / 2.0) - 1.0,
+    );
+    assert!((lo - want_lo).abs() < 1e-14, "{lo} vs {want_lo}");
+    assert!((hi - want_hi).abs() < 1e-14, "{hi} vs {want_hi}");
+}
