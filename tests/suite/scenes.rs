@@ -251,3 +251,64 @@ fn chain_implicit_step_solves_its_equations_in_both_solver_branches() {
         assert!((s.v.0[i] - v.0[i] - dt * a.0[i]).abs() < 1e-12);
     }
 }
+
+/// `a = cos t`: a force that depends on time only (exact x = 1 − cos t,
+/// v = sin t from rest at 0), so that a stage or step evaluated at the wrong
+/// time shows.
+struct Forcing;
+
+impl steplab::model::Force<f64> for Forcing {
+    fn accel(&self, _x: &f64, _v: &f64, t: f64) -> f64 {
+        t.cos()
+    }
+    fn solve_linearised(
+        &self,
+        _x: &f64,
+        _v: &f64,
+        _t: f64,
+        _cx: f64,
+        _cv: f64,
+        r: &f64,
+    ) -> Result<f64, steplab::model::StepError> {
+        Ok(*r)
+    }
+    fn jacobians(&self, _x: &f64, _v: &f64, _t: f64) -> Option<(faer::Mat<f64>, faer::Mat<f64>)> {
+        Some((faer::Mat::zeros(1, 1), faer::Mat::zeros(1, 1)))
+    }
+    fn is_linear(&self) -> bool {
+        true
+    }
+    fn is_velocity_free(&self) -> bool {
+        true
+    }
+}
+
+#[test]
+fn every_method_keeps_its_order_under_a_time_dependent_force() {
+    use steplab::method::Integrator;
+    let error = |method: &Method, n: usize| {
+        let dt = 1.0 / n as f64;
+        let mut s = method.start(&Forcing, 0.0, 0.0, 0.0, dt);
+        for _ in 0..n {
+            method.step(&Forcing, &mut s, dt).unwrap();
+        }
+        let (x, v) = method.observe(&Forcing, &s, dt);
+        (x - (1.0 - 1f64.cos())).abs().max((v - 1f64.sin()).abs())
+    };
+    for method in Method::builtin() {
+        let Some(order) = method.info().order else {
+            continue;
+        };
+        let (coarse, fine) = (error(&method, 40), error(&method, 80));
+        // Below ~1e-13 round-off decides, not the order.
+        if fine < 1e-12 {
+            continue;
+        }
+        let observed = (coarse / fine).log2();
+        assert!(
+            observed > order as f64 - 0.3,
+            "{}: observed order {observed:.2} under a = cos t, declared {order}",
+            method.name()
+        );
+    }
+}
