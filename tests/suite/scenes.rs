@@ -126,6 +126,23 @@ fn orbit_implicit_methods_solve_the_nonlinear_step() {
         .max_position_error
         .unwrap();
     assert!(((e1 / e2).log2() - 2.0).abs() < 0.2);
+    // Gauss–Legendre 2 couples its stages through simplified Newton on the
+    // nonlinear force: iterated to convergence it keeps its order 4.
+    let gl2 = m("gauss-legendre-2");
+    // Iterated, not stopped after one pass: more than 2 stages × 1 evaluation a step.
+    let r = run(&orbit, &gl2, 0.01, 628);
+    assert!(
+        r.force_evaluations > 3 * 628,
+        "GL2: {} evaluations",
+        r.force_evaluations
+    );
+    let e1 = run(&orbit, &gl2, 0.02, 314).max_position_error.unwrap();
+    let e2 = run(&orbit, &gl2, 0.01, 628).max_position_error.unwrap();
+    let observed = (e1 / e2).log2();
+    assert!(
+        (observed - 4.0).abs() < 0.3,
+        "GL2 on the orbit: order {observed}"
+    );
 }
 
 #[test]
