@@ -258,9 +258,22 @@ fn bad_input_is_one_line_and_exit_2() {
                 "--resolution",
                 "1000000",
                 "--format",
-                "csv",
+                "json",
             ],
             "memory",
+        ),
+        // CSV streams, so only the time bounds it.
+        (
+            &[
+                "sweep",
+                "-m",
+                "rk4",
+                "--resolution",
+                "1000000",
+                "--format",
+                "csv",
+            ],
+            "more than a sweep classifies in minutes",
         ),
         (
             &[
