@@ -237,14 +237,26 @@ pub fn sweep_with_progress<M: Integrator + ?Sized>(
 ) -> Vec<SweepPoint> {
     let n = grid.resolution;
     let mut points = vec![BLANK; n * n];
+    fill_rows(method, grid, tol, 0, &mut points, row_done);
     points
-        .par_chunks_mut(n.max(1))
+}
+
+/// Fills `points` (whole rows) with rows `first`, `first + 1`, … in parallel.
+fn fill_rows<M: Integrator + ?Sized>(
+    method: &M,
+    grid: &Grid,
+    tol: f64,
+    first: usize,
+    points: &mut [SweepPoint],
+    row_done: &(dyn Fn() + Sync),
+) {
+    points
+        .par_chunks_mut(grid.resolution.max(1))
         .enumerate()
-        .for_each(|(j, row)| {
-            sweep_row(method, grid, j, tol, row);
+        .for_each(|(r, row)| {
+            sweep_row(method, grid, first + r, tol, row);
             row_done();
         });
-    points
 }
 
 /// Rows per block of [`sweep_blocks`]: enough to keep both cores busy, small
@@ -267,10 +279,7 @@ pub fn sweep_blocks<M: Integrator + ?Sized, E>(
     for first in (0..n).step_by(BLOCK_ROWS) {
         let rows = BLOCK_ROWS.min(n - first);
         let points = &mut block[..rows * n];
-        points.par_chunks_mut(n).enumerate().for_each(|(r, row)| {
-            sweep_row(method, grid, first + r, tol, row);
-            row_done();
-        });
+        fill_rows(method, grid, tol, first, points, row_done);
         sink(points)?;
     }
     Ok(())

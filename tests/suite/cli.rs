@@ -38,6 +38,14 @@ fn assert_bad_input(args: &[&str], mentions: &str) {
     assert!(o.stdout.is_empty(), "{args:?}: nothing on stdout");
 }
 
+/// Each `(file name, spec text, expected words)`: `check` refuses it as bad input.
+fn assert_specs_refused(cases: &[(&str, &str, &str)]) {
+    for (name, text, mentions) in cases {
+        let p = temp_file(name, text);
+        assert_bad_input(&["check", p.to_str().unwrap()], mentions);
+    }
+}
+
 #[test]
 fn limits_json_gives_every_method_as_the_theory_does() {
     let o = steplab(&["limits", "--format", "json"]);
@@ -176,10 +184,7 @@ fn spec_file_errors_name_file_line_and_key() {
             "checks nothing",
         ),
     ];
-    for (name, text, mentions) in cases {
-        let p = temp_file(name, text);
-        assert_bad_input(&["check", p.to_str().unwrap()], mentions);
-    }
+    assert_specs_refused(&cases);
     assert_bad_input(
         &["check", "/nonexistent/spec.toml"],
         "/nonexistent/spec.toml",
@@ -782,10 +787,7 @@ fn spec_shape_errors_name_the_key_the_form_and_the_line() {
             "key 'area_preserving': expected true or false",
         ),
     ];
-    for (name, text, message) in cases {
-        let path = temp_file(name, text);
-        assert_bad_input(&["check", path.to_str().unwrap()], message);
-    }
+    assert_specs_refused(&cases);
 }
 
 #[test]
