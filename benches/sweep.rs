@@ -13,24 +13,27 @@ use steplab::method::Method;
 const RESOLUTION: usize = 2000;
 const RUNS: usize = 5;
 
-/// Median points per second of `RUNS` sweeps of the grid.
+/// Median points per second of up to `RUNS` sweeps of the grid (fewer for a
+/// method whose sweep takes more than a second: the median of those run).
 fn rate(method: &Method, grid: &Grid) -> f64 {
-    let mut secs: Vec<f64> = (0..RUNS)
-        .map(|_| {
-            let start = Instant::now();
-            black_box(
-                BuiltinSweep {
-                    grid,
-                    tol: DEFAULT_TOLERANCE,
-                    row_done: &|| {},
-                }
-                .counts(black_box(method)),
-            );
-            start.elapsed().as_secs_f64()
-        })
-        .collect();
+    let mut secs: Vec<f64> = Vec::new();
+    let mut total = 0.0;
+    while secs.len() < RUNS && total < 3.0 {
+        let start = Instant::now();
+        black_box(
+            BuiltinSweep {
+                grid,
+                tol: DEFAULT_TOLERANCE,
+                row_done: &|| {},
+            }
+            .counts(black_box(method)),
+        );
+        let t = start.elapsed().as_secs_f64();
+        secs.push(t);
+        total += t;
+    }
     secs.sort_by(f64::total_cmp);
-    (grid.resolution * grid.resolution) as f64 / secs[RUNS / 2]
+    (grid.resolution * grid.resolution) as f64 / secs[secs.len() / 2]
 }
 
 /// YARDSTICK, not used by the product: the closed-form classification of
@@ -114,7 +117,10 @@ fn main() {
         .build()
         .unwrap();
     let threads = rayon::current_num_threads();
-    println!("grid {RESOLUTION}×{RESOLUTION}, median of {RUNS} runs, million points per second");
+    println!(
+        "grid {RESOLUTION}×{RESOLUTION}, median of up to {RUNS} runs, million points per second; lane kernels: {}",
+        steplab::simd::isa().name()
+    );
     let (reference, counts) = single.install(|| yardstick_rate(&grid));
     let steplab_counts = BuiltinSweep {
         grid: &grid,
@@ -138,7 +144,19 @@ fn main() {
         format!("{threads} threads"),
         "of yardstick"
     );
-    for method in Method::builtin() {
+    // `cargo bench --bench sweep -- rk4 trapezoidal`: only those methods.
+    let only: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    let methods: Vec<Method> = if only.is_empty() {
+        Method::builtin()
+    } else {
+        only.iter()
+            .map(|s| s.parse().expect("a method spec"))
+            .collect()
+    };
+    for method in methods {
         let one = single.install(|| rate(&method, &grid));
         let all = rate(&method, &grid);
         println!(

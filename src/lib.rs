@@ -31,6 +31,7 @@ pub mod method;
 pub mod model;
 pub mod report;
 pub mod scene;
+pub mod simd;
 
 pub use analysis::{Limit, LimitOptions, Limits, limits, spectrum};
 pub use method::{Integrator, Method};

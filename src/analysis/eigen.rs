@@ -125,6 +125,67 @@ impl Eig2 {
     }
 }
 
+/// What the class of a 2×2 `G` needs, decided from the half trace `h = τ/2`
+/// and the discriminant `disc = ((a − d)/2)² + b·c` (the same two numbers as
+/// [`Eig2`], with the same double-root rule) by comparisons of squares: no
+/// square root, no division, no branch, so that lanes of a sweep vectorise.
+///
+/// - real pair (`disc ≥ 0`): `ρ = |h| + √disc ≤ r` (`r = 1 + tol`) ⟺
+///   `e = r − |h| ≥ 0` and `disc ≤ e²`; both roots `≥ −tol` ⟺ the smaller,
+///   `h − √disc`, is: `l = h + tol ≥ 0` and `disc ≤ l²`;
+/// - complex pair: `ρ² = h² + |disc| ≤ r²`; monotone only within round-off of
+///   the real axis, `|disc| ≤ tol²` and `l ≥ 0`.
+///
+/// `finite` is false where a square overflowed (entries beyond about 1e154)
+/// or an entry is not finite: there [`Decision2`] is not to be trusted and
+/// [`Eig2`] (with `hypot`) decides.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Decision2 {
+    /// `ρ ≤ 1 + tol`.
+    pub stable: bool,
+    /// Both eigenvalues real (within `tol`) and `≥ −tol`.
+    pub real_non_negative: bool,
+    /// Every square finite: the two flags above are exact comparisons.
+    pub finite: bool,
+}
+
+impl Decision2 {
+    /// The decision for `m` (see the type's docs).
+    #[inline(always)]
+    pub fn new(m: &Mat2, tol: f64) -> Self {
+        let [[a, b], [c, d]] = *m;
+        let half_trace = 0.5 * (a + d);
+        let half_diff = 0.5 * (a - d);
+        let bc = b * c;
+        let h2 = half_trace * half_trace;
+        let disc = half_diff * half_diff + bc;
+        let scale = h2 + half_diff * half_diff + bc.abs();
+        let disc = if disc.abs() <= DOUBLE_ROOT_RELATIVE * scale {
+            0.0
+        } else {
+            disc
+        };
+        let r = 1.0 + tol;
+        let edge = r - half_trace.abs();
+        let low = half_trace + tol;
+        let real = disc >= 0.0;
+        // `&`, not `&&`, and both sides computed: no branches.
+        let stable_real = (edge >= 0.0) & (disc <= edge * edge);
+        let stable_complex = h2 - disc <= r * r;
+        let monotone_real = (low >= 0.0) & (disc <= low * low);
+        let monotone_complex = (low >= 0.0) & (-disc <= tol * tol);
+        Decision2 {
+            stable: if real { stable_real } else { stable_complex },
+            real_non_negative: if real {
+                monotone_real
+            } else {
+                monotone_complex
+            },
+            finite: scale.is_finite(),
+        }
+    }
+}
+
 /// The eigenvalues of a real 2×2 matrix (see [`Eig2`]).
 #[inline]
 pub fn eigenvalues_2x2(m: &Mat2) -> [Complex64; 2] {

@@ -10,7 +10,7 @@ use std::ops::Index;
 
 use faer::Mat;
 
-use crate::method::{Integrator, MAX_CARRIED, State};
+use crate::method::{Integrator, MAX_CARRIED, Slot, State};
 use crate::model::{Force, LaneSprings, LinearForce, StepError, VecN, Vector};
 
 /// A 2×2 matrix, row-major: `m[i][j]`.
@@ -144,31 +144,68 @@ pub fn amplification_matrix<M: Integrator + ?Sized>(
     }
 }
 
-/// `G(Ω_l, δ_l)` for `L` points at once, for a state of two components: the same
-/// step code on [`VecN`]; `g[i][j].0[l]` is entry `(i, j)` of point `l`'s matrix.
-#[inline]
-pub fn amplification_matrices<M: Integrator + ?Sized, const L: usize>(
+/// `G(Ω_l, δ_l)` for `L` points at once, for a state of `S` components (the
+/// method's [`Integrator::layout`] must have `S`): the same step code on
+/// [`VecN`]; `g[i][j].0[l]` is entry `(i, j)` of point `l`'s matrix. Lanes
+/// never mix, so each lane's matrix is bit for bit [`amplification_matrix`]'s.
+#[inline(always)]
+pub fn amplification_matrices<M: Integrator + ?Sized, const S: usize, const L: usize>(
     method: &M,
     omega: &[f64; L],
     delta: &[f64; L],
-) -> Result<[[VecN<L>; 2]; 2], StepError> {
+) -> Result<[[VecN<L>; S]; S], StepError> {
     let layout = method.layout();
-    debug_assert_eq!(layout.len(), 2, "lanes are for states of two components");
+    debug_assert_eq!(layout.len(), S, "the state has S components");
+    amplification_lanes(
+        method,
+        std::array::from_fn(|i| layout[i].slot),
+        omega,
+        delta,
+    )
+}
+
+/// [`amplification_matrices`] with the layout's slots given: a caller that
+/// passes constants (`[X, V]`) lets the compiler keep the state in registers.
+#[inline(always)]
+pub fn amplification_lanes<M: Integrator + ?Sized, const S: usize, const L: usize>(
+    method: &M,
+    slots: [Slot; S],
+    omega: &[f64; L],
+    delta: &[f64; L],
+) -> Result<[[VecN<L>; S]; S], StepError> {
     let force = LaneSprings {
         k: std::array::from_fn(|l| omega[l] * omega[l]),
         d: *delta,
     };
     let zero = VecN([0.0; L]);
-    let mut g = [[zero; 2]; 2];
-    for (j, probe) in layout.iter().enumerate() {
+    let mut g = [[zero; S]; S];
+    for j in 0..S {
         let mut state = State::new(zero, zero, 0.0);
-        *state.slot_mut(probe.slot) = VecN([1.0; L]);
+        *state.slot_mut(slots[j]) = VecN([1.0; L]);
         method.step(&force, &mut state, 1.0)?;
-        for (i, row) in layout.iter().enumerate() {
-            g[i][j] = *state.slot(row.slot);
+        for i in 0..S {
+            g[i][j] = *state.slot(slots[i]);
         }
     }
     Ok(g)
+}
+
+/// Lane `l` of [`amplification_matrices`] as an [`Amplification`].
+#[inline]
+pub fn lane_matrix<const S: usize, const L: usize>(
+    g: &[[VecN<L>; S]; S],
+    l: usize,
+) -> Amplification {
+    let mut m = Amplification {
+        size: S,
+        entries: [[0.0; MAX_STATE]; MAX_STATE],
+    };
+    for i in 0..S {
+        for j in 0..S {
+            m.entries[i][j] = g[i][j].0[l];
+        }
+    }
+    m
 }
 
 /// `G` for any linear force on any dimension: the `mn × mn` matrix of one

@@ -15,8 +15,9 @@ mod sweep;
 
 pub use advise::{Advice, Verdict, advise, cost_per_step};
 pub use eigen::{
-    CLUSTER_FACTOR, Eig2, characteristic_polynomial, deflated_eigenvalues, det2, eigenvalues,
-    eigenvalues_2x2, eigenvalues_of, merge_clusters, polynomial_roots, spectral_radius,
+    CLUSTER_FACTOR, Decision2, Eig2, characteristic_polynomial, deflated_eigenvalues, det2,
+    eigenvalues, eigenvalues_2x2, eigenvalues_of, merge_clusters, polynomial_roots,
+    spectral_radius,
 };
 pub use exact::{exact_oscillates, exact_propagator, one_step_map, step_error};
 pub use invariant::{energy_error_bounds, invariant_quadratic};
@@ -27,14 +28,15 @@ pub use limits::{
 };
 pub use linearise::{
     Amplification, MAX_STATE, Mat2, amplification_matrices, amplification_matrix,
-    amplification_matrix_n,
+    amplification_matrix_n, lane_matrix,
 };
 pub use spectrum::{
-    Class, Eigenvalue, OMEGA_INFINITY, SCALED_MAX, Spectrum, class_of, classify, classify_2x2,
-    classify_matrix, complex_pair, deciding_eigenvalues, exact_eigenvalues, period_and_damping,
-    principal_pair, rho_infinity, spectral_radius_at, spectrum, velocity_decay,
+    Class, Eigenvalue, OMEGA_INFINITY, SCALED_MAX, Spectrum, class_2x2, class_of,
+    class_of_decision, classify, classify_2x2, classify_matrix, complex_pair, deciding_eigenvalues,
+    exact_eigenvalues, period_and_damping, principal_pair, rho_infinity, spectral_radius_at,
+    spectrum, velocity_decay,
 };
 pub use sweep::{
-    BLOCK_ROWS, BuiltinSweep, ClassCounts, Grid, Interval, LANES, SweepPoint, classify_point,
-    sweep, sweep_blocks, sweep_counts,
+    BLOCK_ROWS, BuiltinSweep, ClassCounts, Grid, Interval, SweepPoint, classify_point, sweep,
+    sweep_blocks, sweep_counts,
 };

@@ -3,7 +3,9 @@
 use num_complex::Complex64;
 use serde::Serialize;
 
-use super::eigen::{Eig2, deflated_eigenvalues, deflated_roots, eigenvalues_of, spectral_radius};
+use super::eigen::{
+    Decision2, Eig2, deflated_eigenvalues, deflated_roots, eigenvalues_of, spectral_radius,
+};
 use super::linearise::{Amplification, Mat2, amplification_matrix};
 use crate::method::Integrator;
 use crate::model::StepError;
@@ -52,14 +54,7 @@ impl Class {
 #[inline]
 pub fn class_of(spectral_radius: f64, real_non_negative: bool, tol: f64) -> Class {
     // NaN compares false: a NaN radius is unstable.
-    let stable = spectral_radius <= 1.0 + tol;
-    if !stable {
-        Class::Unstable
-    } else if real_non_negative {
-        Class::StableMonotone
-    } else {
-        Class::StableOscillating
-    }
+    class_of_decision(spectral_radius <= 1.0 + tol, real_non_negative)
 }
 
 /// Classifies a list of eigenvalues by [`class_of`].
@@ -70,12 +65,37 @@ pub fn classify(eigenvalues: &[Complex64], tol: f64) -> Class {
     class_of(spectral_radius(eigenvalues), real_non_negative, tol)
 }
 
-/// Classifies a 2×2 amplification matrix by [`class_of`]: returns the class and ρ.
+/// The class of a 2×2 amplification matrix by the rule of [`class_of`],
+/// decided by [`Decision2`] (no square roots); where its squares overflow,
+/// from [`Eig2`]'s eigenvalues with `hypot`. Sweeps, `eig` and `limits` all
+/// decide through here, so they agree bit for bit.
+#[inline(always)]
+pub fn class_2x2(g: &Mat2, tol: f64) -> Class {
+    let d = Decision2::new(g, tol);
+    if d.finite {
+        class_of_decision(d.stable, d.real_non_negative)
+    } else {
+        let e = Eig2::new(g);
+        class_of(e.spectral_radius(), e.real_non_negative(tol), tol)
+    }
+}
+
+/// The class from "stable" and "every eigenvalue real and non-negative".
+#[inline(always)]
+pub fn class_of_decision(stable: bool, real_non_negative: bool) -> Class {
+    if !stable {
+        Class::Unstable
+    } else if real_non_negative {
+        Class::StableMonotone
+    } else {
+        Class::StableOscillating
+    }
+}
+
+/// Classifies a 2×2 amplification matrix ([`class_2x2`]): returns the class and ρ.
 #[inline]
 pub fn classify_2x2(g: &Mat2, tol: f64) -> (Class, f64) {
-    let e = Eig2::new(g);
-    let rho = e.spectral_radius();
-    (class_of(rho, e.real_non_negative(tol), tol), rho)
+    (class_2x2(g, tol), Eig2::new(g).spectral_radius())
 }
 
 /// The eigenvalues that decide stability and monotonicity at `(Ω, δ)`: all of

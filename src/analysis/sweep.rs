@@ -8,10 +8,14 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::eigen::{Eig2, det2};
-use super::linearise::{Amplification, Mat2, amplification_matrices, amplification_matrix};
-use super::spectrum::{Class, class_of, classify_matrix};
-use crate::method::{Integrator, Method, MethodVisitor};
+use super::eigen::Decision2;
+use super::linearise::{
+    Amplification, MAX_STATE, amplification_lanes, amplification_matrix, lane_matrix,
+};
+use super::spectrum::{Class, classify_matrix};
+use crate::method::{Integrator, Method, MethodVisitor, Slot};
+use crate::model::VecN;
+use crate::simd::{self, LaneKernel};
 
 /// A closed interval `[lo, hi]` of Ω or δ.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -72,15 +76,6 @@ pub struct ClassCounts {
 }
 
 impl ClassCounts {
-    fn add(mut self, class: Class) -> Self {
-        match class {
-            Class::Unstable => self.unstable += 1,
-            Class::StableOscillating => self.stable_oscillating += 1,
-            Class::StableMonotone => self.stable_monotone += 1,
-        }
-        self
-    }
-
     fn merge(self, other: Self) -> Self {
         ClassCounts {
             unstable: self.unstable + other.unstable,
@@ -111,67 +106,6 @@ pub fn classify_point<M: Integrator + ?Sized>(
     }
 }
 
-/// Points classified together: one pass of the step code on [`crate::model::VecN`].
-pub const LANES: usize = 4;
-
-/// [`classify_point`] for [`LANES`] points at once: the same arithmetic, so the
-/// same results bit for bit.
-#[inline]
-fn classify_lanes<M: Integrator + ?Sized>(
-    method: &M,
-    omega: &[f64; LANES],
-    delta: &[f64; LANES],
-    tol: f64,
-    out: &mut [SweepPoint],
-) {
-    let rigid = omega.contains(&0.0);
-    let lanes = if rigid {
-        None
-    } else {
-        amplification_matrices(method, omega, delta).ok()
-    };
-    let Some(g) = lanes else {
-        // Some lane failed to step, or sits at Ω = 0 where the rigid-body
-        // root is deflated: one point at a time.
-        for (l, p) in out.iter_mut().enumerate() {
-            *p = classify_point(method, omega[l], delta[l], tol);
-        }
-        return;
-    };
-    // Lane by lane with no branches (the same arithmetic as `point_of`), so
-    // that the four points' eigenvalues are computed in SIMD registers too.
-    let mut rho = [0.0; LANES];
-    let mut monotone = [false; LANES];
-    let mut det = [0.0; LANES];
-    for l in 0..LANES {
-        let m: Mat2 = [[g[0][0].0[l], g[0][1].0[l]], [g[1][0].0[l], g[1][1].0[l]]];
-        let e = Eig2::new(&m);
-        rho[l] = e.spectral_radius_unscaled();
-        monotone[l] = e.real_non_negative(tol);
-        det[l] = det2(&m);
-    }
-    for (l, p) in out.iter_mut().enumerate() {
-        *p = if rho[l].is_finite() {
-            SweepPoint {
-                omega: omega[l],
-                delta: delta[l],
-                class: class_of(rho[l], monotone[l], tol),
-                spectral_radius: rho[l],
-                det: det[l],
-            }
-        } else {
-            // Overflowed squares (|λ| > 1e154) or NaN: the careful path.
-            let m: Mat2 = [[g[0][0].0[l], g[0][1].0[l]], [g[1][0].0[l], g[1][1].0[l]]];
-            point_of(
-                &Amplification::from_rows(&[&m[0], &m[1]]),
-                omega[l],
-                delta[l],
-                tol,
-            )
-        };
-    }
-}
-
 /// Classifies one amplification matrix ([`classify_matrix`]).
 #[inline]
 fn point_of(g: &Amplification, omega: f64, delta: f64, tol: f64) -> SweepPoint {
@@ -185,32 +119,241 @@ fn point_of(g: &Amplification, omega: f64, delta: f64, tol: f64) -> SweepPoint {
     }
 }
 
-/// Fills one row (fixed δ, all Ω) of the grid.
-#[inline]
-fn sweep_row<M: Integrator + ?Sized>(
-    method: &M,
-    grid: &Grid,
-    j: usize,
-    tol: f64,
-    row: &mut [SweepPoint],
-) {
+/// The most lanes any kernel uses ([`simd`]).
+const MAX_LANES: usize = 8;
+
+/// The Ω of each column, computed once per sweep (no division per point),
+/// and the row's length: the list is padded to a multiple of [`MAX_LANES`]
+/// by repeating the last column (computed, never counted or written).
+fn column_omegas(grid: &Grid) -> (Vec<f64>, usize) {
     let n = grid.resolution;
-    let delta = grid.delta.point(j, n);
-    if method.layout().len() != 2 {
-        for (i, p) in row.iter_mut().enumerate() {
-            *p = classify_point(method, grid.omega.point(i, n), delta, tol);
-        }
-        return;
+    let padded = n.div_ceil(MAX_LANES) * MAX_LANES;
+    let omegas = (0..padded)
+        .map(|i| grid.omega.point(i.min(n.saturating_sub(1)), n))
+        .collect();
+    (omegas, n)
+}
+
+/// What a row kernel does with one chunk of `L` columns (see [`for_each_chunk`]).
+/// A trait, not a closure: a closure is not inlined into the caller's
+/// instruction set ([`simd`]), the trait's `#[inline(always)]` method is.
+trait ChunkVisitor<const S: usize, const L: usize> {
+    /// `start`: the chunk's first column; `omega`: its `L` values of Ω (the
+    /// last column repeated past the end of the row); `g`: the `L` matrices,
+    /// `None` where the chunk must go point by point.
+    fn chunk(&mut self, start: usize, omega: &[f64; L], g: Option<&[[VecN<L>; S]; S]>);
+}
+
+/// Walks one row (fixed δ) in chunks of `L` columns, stepping the method on
+/// all `L` lanes at once ([`amplification_matrices`]). A chunk goes point by
+/// point (`g = None`) where some lane failed to step, or sits at Ω = 0, where
+/// the rigid-body root is deflated ([`classify_matrix`]).
+#[inline(always)]
+fn for_each_chunk<M, V, const S: usize, const L: usize>(
+    method: &M,
+    (omegas, columns): (&[f64], usize),
+    delta: f64,
+    visitor: &mut V,
+) where
+    M: Integrator + ?Sized,
+    V: ChunkVisitor<S, L>,
+{
+    let layout = method.layout();
+    let slots: [Slot; S] = std::array::from_fn(|i| layout[i].slot);
+    let omegas = &omegas[..columns.div_ceil(L) * L];
+    // The usual layout as constants, so that the state stays in registers.
+    if S == 2 && slots[..] == [Slot::X, Slot::V] {
+        let xv = std::array::from_fn(|i| if i == 0 { Slot::X } else { Slot::V });
+        walk_chunks(method, xv, omegas, delta, visitor);
+    } else {
+        walk_chunks(method, slots, omegas, delta, visitor);
     }
-    for (c, chunk) in row.chunks_mut(LANES).enumerate() {
-        let omega: [f64; LANES] =
-            std::array::from_fn(|l| grid.omega.point((c * LANES + l).min(n - 1), n));
-        if chunk.len() == LANES {
-            classify_lanes(method, &omega, &[delta; LANES], tol, chunk);
+}
+
+#[inline(always)]
+fn walk_chunks<M, V, const S: usize, const L: usize>(
+    method: &M,
+    slots: [Slot; S],
+    omegas: &[f64],
+    delta: f64,
+    visitor: &mut V,
+) where
+    M: Integrator + ?Sized,
+    V: ChunkVisitor<S, L>,
+{
+    // `omegas` is a whole number of chunks (see `column_omegas`).
+    for (c, omega) in omegas.chunks_exact(L).enumerate() {
+        let omega: &[f64; L] = omega.try_into().expect("chunks of L");
+        let g = if omega.contains(&0.0) {
+            None
         } else {
-            for (l, p) in chunk.iter_mut().enumerate() {
-                *p = classify_point(method, omega[l], delta, tol);
+            amplification_lanes::<M, S, L>(method, slots, omega, &[delta; L]).ok()
+        };
+        visitor.chunk(c * L, omega, g.as_ref());
+    }
+}
+
+/// Class counts of one row: [`class_2x2`]'s decision on every lane at once
+/// for 2×2 states (no square root, no division, counts in registers),
+/// [`classify_matrix`] lane by lane beyond.
+#[derive(Clone, Copy)]
+struct CountRow<'a, M: ?Sized> {
+    method: &'a M,
+    /// Ω per column, padded ([`column_omegas`]).
+    omegas: &'a [f64],
+    columns: usize,
+    delta: f64,
+    tol: f64,
+}
+
+/// A row's counts so far, one counter per lane (in `f64`: exact to 2⁵³,
+/// and added with the same vector instructions as the decision).
+struct LaneCounts<'a, M: ?Sized, const L: usize> {
+    row: &'a CountRow<'a, M>,
+    unstable: [f64; L],
+    monotone: [f64; L],
+}
+
+impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
+    for LaneCounts<'_, M, L>
+{
+    #[inline(always)]
+    fn chunk(&mut self, start: usize, omega: &[f64; L], g: Option<&[[VecN<L>; S]; S]>) {
+        let CountRow {
+            method,
+            columns,
+            delta,
+            tol,
+            ..
+        } = *self.row;
+        // 1.0 or 0.0 per lane: vector selects and adds, no mask-to-integer moves.
+        let mut lane_unstable = [0.0; L];
+        let mut lane_monotone = [0.0; L];
+        let mut decided = false;
+        if let Some(g) = g {
+            if S == 2 {
+                let mut finite = true;
+                for l in 0..L {
+                    let m = [[g[0][0].0[l], g[0][1].0[l]], [g[1][0].0[l], g[1][1].0[l]]];
+                    let d = Decision2::new(&m, tol);
+                    lane_unstable[l] = if d.stable { 0.0 } else { 1.0 };
+                    lane_monotone[l] = if d.stable & d.real_non_negative {
+                        1.0
+                    } else {
+                        0.0
+                    };
+                    finite &= d.finite;
+                }
+                decided = finite;
             }
+            if !decided {
+                for l in 0..L {
+                    let class = classify_matrix(&lane_matrix(g, l), omega[l], tol).0;
+                    (lane_unstable[l], lane_monotone[l]) = indicators(class);
+                }
+                decided = true;
+            }
+        }
+        if !decided {
+            for l in 0..L {
+                let class = classify_point(method, omega[l], delta, tol).class;
+                (lane_unstable[l], lane_monotone[l]) = indicators(class);
+            }
+        }
+        for l in 0..L {
+            // Lanes past the end of the row repeat its last column: not counted.
+            let inside = if start + l < columns { 1.0 } else { 0.0 };
+            self.unstable[l] += inside * lane_unstable[l];
+            self.monotone[l] += inside * lane_monotone[l];
+        }
+    }
+}
+
+/// `(1, 0)` for unstable, `(0, 1)` for monotone, `(0, 0)` for oscillating.
+#[inline]
+fn indicators(class: Class) -> (f64, f64) {
+    match class {
+        Class::Unstable => (1.0, 0.0),
+        Class::StableMonotone => (0.0, 1.0),
+        Class::StableOscillating => (0.0, 0.0),
+    }
+}
+
+impl<M: Integrator + ?Sized> CountRow<'_, M> {
+    #[inline(always)]
+    fn count<const S: usize, const L: usize>(&self) -> ClassCounts {
+        let mut counts = LaneCounts {
+            row: self,
+            unstable: [0.0; L],
+            monotone: [0.0; L],
+        };
+        let columns = (self.omegas, self.columns);
+        for_each_chunk::<M, _, S, L>(self.method, columns, self.delta, &mut counts);
+        let unstable = counts.unstable.iter().map(|c| *c as u64).sum::<u64>();
+        let monotone = counts.monotone.iter().map(|c| *c as u64).sum::<u64>();
+        ClassCounts {
+            unstable,
+            stable_oscillating: self.columns as u64 - unstable - monotone,
+            stable_monotone: monotone,
+        }
+    }
+}
+
+impl<M: Integrator + ?Sized> LaneKernel for CountRow<'_, M> {
+    type Output = ClassCounts;
+    #[inline(always)]
+    fn run<const L: usize>(self) -> ClassCounts {
+        match self.method.layout().len() {
+            2 => self.count::<2, L>(),
+            3 => self.count::<3, L>(),
+            _ => self.count::<MAX_STATE, L>(),
+        }
+    }
+}
+
+/// Every point of one row: the method stepped on every lane at once, then
+/// each lane's matrix classified as [`classify_point`] does.
+struct PointsRow<'a, M: ?Sized> {
+    method: &'a M,
+    /// Ω per column, padded ([`column_omegas`]); the row is as long as the grid.
+    omegas: &'a [f64],
+    delta: f64,
+    tol: f64,
+    row: &'a mut [SweepPoint],
+}
+
+impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
+    for PointsRow<'_, M>
+{
+    #[inline(always)]
+    fn chunk(&mut self, start: usize, omega: &[f64; L], g: Option<&[[VecN<L>; S]; S]>) {
+        let (method, delta, tol) = (self.method, self.delta, self.tol);
+        let end = (start + L).min(self.row.len());
+        for (l, p) in self.row[start..end].iter_mut().enumerate() {
+            *p = match g {
+                Some(g) => point_of(&lane_matrix(g, l), omega[l], delta, tol),
+                None => classify_point(method, omega[l], delta, tol),
+            };
+        }
+    }
+}
+
+impl<M: Integrator + ?Sized> PointsRow<'_, M> {
+    #[inline(always)]
+    fn fill<const S: usize, const L: usize>(mut self) {
+        let columns = (self.omegas, self.row.len());
+        for_each_chunk::<M, _, S, L>(self.method, columns, self.delta, &mut self);
+    }
+}
+
+impl<M: Integrator + ?Sized> LaneKernel for PointsRow<'_, M> {
+    type Output = ();
+    #[inline(always)]
+    fn run<const L: usize>(self) {
+        match self.method.layout().len() {
+            2 => self.fill::<2, L>(),
+            3 => self.fill::<3, L>(),
+            _ => self.fill::<MAX_STATE, L>(),
         }
     }
 }
@@ -250,11 +393,19 @@ fn fill_rows<M: Integrator + ?Sized>(
     points: &mut [SweepPoint],
     row_done: &(dyn Fn() + Sync),
 ) {
+    let n = grid.resolution;
+    let (omegas, _) = column_omegas(grid);
     points
-        .par_chunks_mut(grid.resolution.max(1))
+        .par_chunks_mut(n.max(1))
         .enumerate()
         .for_each(|(r, row)| {
-            sweep_row(method, grid, first + r, tol, row);
+            simd::dispatch(PointsRow {
+                method,
+                omegas: &omegas,
+                delta: grid.delta.point(first + r, n),
+                tol,
+                row,
+            });
             row_done();
         });
 }
@@ -285,8 +436,7 @@ pub fn sweep_blocks<M: Integrator + ?Sized, E>(
     Ok(())
 }
 
-/// How many points of the grid fall in each class; memory per thread is one
-/// row, allocated once per task, not per point.
+/// How many points of the grid fall in each class; nothing is stored per point.
 pub fn sweep_counts<M: Integrator + ?Sized>(method: &M, grid: &Grid, tol: f64) -> ClassCounts {
     sweep_counts_with_progress(method, grid, tol, &|| {})
 }
@@ -299,17 +449,20 @@ pub fn sweep_counts_with_progress<M: Integrator + ?Sized>(
     row_done: &(dyn Fn() + Sync),
 ) -> ClassCounts {
     let n = grid.resolution;
+    let (omegas, columns) = column_omegas(grid);
     (0..n)
         .into_par_iter()
-        .fold(
-            || (ClassCounts::default(), vec![BLANK; n]),
-            |(counts, mut row), j| {
-                sweep_row(method, grid, j, tol, &mut row);
-                row_done();
-                (row.iter().fold(counts, |c, p| c.add(p.class)), row)
-            },
-        )
-        .map(|(counts, _)| counts)
+        .map(|j| {
+            let counts = simd::dispatch(CountRow {
+                method,
+                omegas: &omegas,
+                columns,
+                delta: grid.delta.point(j, n),
+                tol,
+            });
+            row_done();
+            counts
+        })
         .reduce(ClassCounts::default, ClassCounts::merge)
 }
 

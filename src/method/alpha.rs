@@ -166,6 +166,7 @@ impl Integrator for Alpha {
         State::with_consistent_acceleration(force, x0, v0, t0)
     }
 
+    #[inline(always)]
     fn step<V: Vector, F: Force<V>>(
         &self,
         force: &F,

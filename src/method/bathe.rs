@@ -34,6 +34,7 @@ impl Integrator for Bathe {
         }
     }
 
+    #[inline(always)]
     fn step<V: Vector, F: Force<V>>(
         &self,
         force: &F,

@@ -30,6 +30,7 @@ impl Integrator for BackwardEuler {
         }
     }
 
+    #[inline(always)]
     fn step<V: Vector, F: Force<V>>(
         &self,
         force: &F,
@@ -63,6 +64,7 @@ impl Integrator for Trapezoidal {
         }
     }
 
+    #[inline(always)]
     fn step<V: Vector, F: Force<V>>(
         &self,
         force: &F,

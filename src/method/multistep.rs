@@ -90,6 +90,7 @@ impl Integrator for Bdf2 {
         state
     }
 
+    #[inline(always)]
     fn step<V: Vector, F: Force<V>>(
         &self,
         force: &F,
@@ -140,6 +141,7 @@ impl Integrator for Stormer {
         state
     }
 
+    #[inline(always)]
     fn step<V: Vector, F: Force<V>>(
         &self,
         force: &F,

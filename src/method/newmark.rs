@@ -108,6 +108,7 @@ impl Integrator for Newmark {
         }
     }
 
+    #[inline(always)]
     fn step<V: Vector, F: Force<V>>(
         &self,
         force: &F,
@@ -144,6 +145,7 @@ impl Integrator for Newmark {
 /// cancellation in `v₊` of terms of size γ/β: about log₁₀(γ/β) digits, none
 /// for the named members (γ/β ≤ 6). β = 0 (explicit) keeps the predictor form,
 /// where nothing is solved for.
+#[inline(always)]
 pub(crate) fn solve_for_velocity<V: Vector, F: Force<V>>(
     force: &F,
     state: &State<V>,

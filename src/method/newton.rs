@@ -39,6 +39,7 @@ pub(crate) struct StageSolution<V> {
 }
 
 impl<V: Vector> ImplicitStage<'_, V> {
+    #[inline(always)]
     fn end_state(&self, u: &V) -> (V, V) {
         (
             self.x_hat.plus(&[(self.cx, u)]),
@@ -52,6 +53,7 @@ impl<V: Vector> ImplicitStage<'_, V> {
     /// (no convergence test that round-off at large stiffness could fail).
     /// When the unknown does not enter the force (`cx = 0` and a velocity-free
     /// force) the equation is explicit and takes one evaluation.
+    #[inline(always)]
     pub fn solve<F: Force<V>>(&self, force: &F, guess: V) -> Result<StageSolution<V>, StepError> {
         if self.cx == 0.0 && force.is_velocity_free() {
             let a = force.accel(self.x_hat, self.v_hat, self.t);

@@ -76,7 +76,7 @@ impl<const S: usize> Integrator for ExplicitRk<S> {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn step<V: Vector, F: Force<V>>(
         &self,
         force: &F,
@@ -101,7 +101,7 @@ impl<const S: usize> Integrator for ExplicitRk<S> {
 }
 
 /// `(x + Δt·Σ_j a_j·kx_j, v + Δt·Σ_j a_j·kv_j)` over the given coefficients of a stage's row.
-#[inline]
+#[inline(always)]
 fn stage_point<V: Vector>(state: &State<V>, row: &[f64], kx: &[V], kv: &[V], dt: f64) -> (V, V) {
     let mut xi = state.x.clone();
     let mut vi = state.v.clone();
@@ -115,7 +115,7 @@ fn stage_point<V: Vector>(state: &State<V>, row: &[f64], kx: &[V], kv: &[V], dt:
 }
 
 /// `q₊ = q + Δt·Σ b_i·k_i`, and the time.
-#[inline]
+#[inline(always)]
 fn advance<V: Vector>(state: &mut State<V>, b: &[f64], kx: &[V], kv: &[V], dt: f64) {
     for (i, &bi) in b.iter().enumerate() {
         state.x.axpy(dt * bi, &kx[i]);
@@ -276,6 +276,7 @@ impl Integrator for Tableau {
         }
     }
 
+    #[inline(always)]
     fn step<V: Vector, F: Force<V>>(
         &self,
         force: &F,

@@ -150,7 +150,7 @@ impl Integrator for Splitting {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn step<V: Vector, F: Force<V>>(
         &self,
         force: &F,

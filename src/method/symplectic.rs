@@ -19,7 +19,7 @@ pub struct SymplecticEuler;
 pub struct Leapfrog;
 
 /// The kick-drift update both methods share; they differ only in what `v` means.
-#[inline]
+#[inline(always)]
 fn kick_drift<V: Vector, F: Force<V>>(force: &F, state: &mut State<V>, dt: f64) {
     let a = state.accel_now(force);
     state.v.axpy(dt, &a);
@@ -39,7 +39,7 @@ impl Integrator for SymplecticEuler {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn step<V: Vector, F: Force<V>>(
         &self,
         force: &F,
@@ -69,7 +69,7 @@ impl Integrator for Leapfrog {
         State::new(x0, v_half_back, t0)
     }
 
-    #[inline]
+    #[inline(always)]
     fn step<V: Vector, F: Force<V>>(
         &self,
         force: &F,

@@ -54,6 +54,7 @@ impl Integrator for WilsonTheta {
         State::with_consistent_acceleration(force, x0, v0, t0)
     }
 
+    #[inline(always)]
     fn step<V: Vector, F: Force<V>>(
         &self,
         force: &F,
