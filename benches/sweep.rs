@@ -53,37 +53,67 @@ fn yardstick_symplectic_euler(grid: &Grid, tol: f64) -> [u64; 3] {
         }
     };
     let (hw, hd) = (h(&grid.omega), h(&grid.delta));
-    let one = 1.0 + tol;
     let rows: Vec<[u64; 3]> = {
         use rayon::prelude::*;
         (0..n)
             .into_par_iter()
             .map(|j| {
-                let delta = grid.delta.lo + j as f64 * hd;
-                let det = 1.0 - delta;
-                let (mut unstable, mut monotone) = (0u64, 0u64);
-                for i in 0..n {
-                    let w = grid.omega.lo + i as f64 * hw;
-                    let half = 0.5 * (2.0 - w * w - delta);
-                    let disc = half * half - det;
-                    let real = disc >= 0.0;
-                    // Real roots: ρ = |τ|/2 + √disc ≤ 1 + tol; complex: ρ² = d.
-                    let edge = one - half.abs();
-                    let stable_real = edge >= 0.0 && disc <= edge * edge;
-                    let stable_complex = det <= one * one;
-                    let stable = if real { stable_real } else { stable_complex };
-                    // Monotone: real, smaller root τ/2 − √disc ≥ −tol.
-                    let low = half + tol;
-                    let mono = real & (low >= 0.0) & (disc <= low * low);
-                    unstable += u64::from(!stable);
-                    monotone += u64::from(stable & mono);
-                }
-                [unstable, n as u64 - unstable - monotone, monotone]
+                // Compiled for the same instruction set as steplab's kernels.
+                steplab::simd::dispatch(YardstickRow {
+                    omega_lo: grid.omega.lo,
+                    omega_step: hw,
+                    delta: grid.delta.lo + j as f64 * hd,
+                    n,
+                    tol,
+                })
             })
             .collect()
     };
     rows.iter()
         .fold([0; 3], |a, r| [a[0] + r[0], a[1] + r[1], a[2] + r[2]])
+}
+
+/// One row of the yardstick.
+struct YardstickRow {
+    omega_lo: f64,
+    omega_step: f64,
+    delta: f64,
+    n: usize,
+    tol: f64,
+}
+
+impl steplab::simd::LaneKernel for YardstickRow {
+    type Output = [u64; 3];
+    #[inline(always)]
+    fn run<const L: usize>(self) -> [u64; 3] {
+        let YardstickRow {
+            omega_lo,
+            omega_step,
+            delta,
+            n,
+            tol,
+        } = self;
+        let det = 1.0 - delta;
+        let one = 1.0 + tol;
+        let (mut unstable, mut monotone) = (0u64, 0u64);
+        for i in 0..n {
+            let w = omega_lo + i as f64 * omega_step;
+            let half = 0.5 * (2.0 - w * w - delta);
+            let disc = half * half - det;
+            let real = disc >= 0.0;
+            // Real roots: ρ = |τ|/2 + √disc ≤ 1 + tol; complex: ρ² = d.
+            let edge = one - half.abs();
+            let stable_real = edge >= 0.0 && disc <= edge * edge;
+            let stable_complex = det <= one * one;
+            let stable = if real { stable_real } else { stable_complex };
+            // Monotone: real, smaller root τ/2 − √disc ≥ −tol.
+            let low = half + tol;
+            let mono = real & (low >= 0.0) & (disc <= low * low);
+            unstable += u64::from(!stable);
+            monotone += u64::from(stable & mono);
+        }
+        [unstable, n as u64 - unstable - monotone, monotone]
+    }
 }
 
 /// Median points per second of the yardstick.

@@ -226,45 +226,42 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
             tol,
             ..
         } = *self.row;
-        // 1.0 or 0.0 per lane: vector selects and adds, no mask-to-integer moves.
-        let mut lane_unstable = [0.0; L];
-        let mut lane_monotone = [0.0; L];
-        let mut decided = false;
-        if let Some(g) = g {
-            if S == 2 {
-                let mut finite = true;
-                for l in 0..L {
-                    let m = [[g[0][0].0[l], g[0][1].0[l]], [g[1][0].0[l], g[1][1].0[l]]];
-                    let d = Decision2::new(&m, tol);
-                    lane_unstable[l] = if d.stable { 0.0 } else { 1.0 };
-                    lane_monotone[l] = if d.stable & d.real_non_negative {
-                        1.0
-                    } else {
-                        0.0
-                    };
-                    finite &= d.finite;
-                }
-                decided = finite;
-            }
-            if !decided {
-                for l in 0..L {
-                    let class = classify_matrix(&lane_matrix(g, l), omega[l], tol).0;
-                    (lane_unstable[l], lane_monotone[l]) = indicators(class);
-                }
-                decided = true;
-            }
-        }
-        if !decided {
+        // Lanes past the end of the row repeat its last column: not counted.
+        let inside: [f64; L] = std::array::from_fn(|l| if start + l < columns { 1.0 } else { 0.0 });
+        if let (2, Some(g)) = (S, g) {
+            // 1.0 or 0.0 per lane: vector selects and adds, nothing leaves
+            // the vector registers.
+            let mut lane_unstable = [0.0; L];
+            let mut lane_monotone = [0.0; L];
+            let mut finite = true;
             for l in 0..L {
-                let class = classify_point(method, omega[l], delta, tol).class;
-                (lane_unstable[l], lane_monotone[l]) = indicators(class);
+                let m = [[g[0][0].0[l], g[0][1].0[l]], [g[1][0].0[l], g[1][1].0[l]]];
+                let d = Decision2::new(&m, tol);
+                lane_unstable[l] = if d.stable { 0.0 } else { inside[l] };
+                lane_monotone[l] = if d.stable & d.real_non_negative {
+                    inside[l]
+                } else {
+                    0.0
+                };
+                finite &= d.finite;
+            }
+            if finite {
+                for l in 0..L {
+                    self.unstable[l] += lane_unstable[l];
+                    self.monotone[l] += lane_monotone[l];
+                }
+                return;
             }
         }
+        // Point by point: overflowed squares, larger states, failed steps, Ω = 0.
         for l in 0..L {
-            // Lanes past the end of the row repeat its last column: not counted.
-            let inside = if start + l < columns { 1.0 } else { 0.0 };
-            self.unstable[l] += inside * lane_unstable[l];
-            self.monotone[l] += inside * lane_monotone[l];
+            let class = match g {
+                Some(g) => classify_matrix(&lane_matrix(g, l), omega[l], tol).0,
+                None => classify_point(method, omega[l], delta, tol).class,
+            };
+            let (unstable, monotone) = indicators(class);
+            self.unstable[l] += inside[l] * unstable;
+            self.monotone[l] += inside[l] * monotone;
         }
     }
 }

@@ -914,17 +914,22 @@ fn csv_sweeps_stream_in_order_and_do_not_depend_on_the_thread_count() {
         "sweep", "-m", "rk4", "-m", "bdf2", "-r", "130", "--omega", "0:3", "--delta", "0:3",
         "--format", "csv",
     ];
-    let run = |threads: &str| {
+    let run = |threads: &str, simd: &str| {
         let o = std::process::Command::new(env!("CARGO_BIN_EXE_steplab"))
             .args(args)
             .env("RAYON_NUM_THREADS", threads)
+            .env("STEPLAB_SIMD", simd)
             .output()
             .unwrap();
         assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
         o.stdout
     };
-    let (one, two) = (run("1"), run("2"));
+    let (one, two) = (run("1", "on"), run("2", "on"));
     assert!(one == two, "CSV bytes differ between 1 and 2 threads");
+    assert!(
+        one == run("2", "off"),
+        "CSV bytes differ with the SIMD kernels forced off"
+    );
     // In order: δ-major, then Ω, method by method — as the points of `sweep`.
     let grid = steplab::analysis::Grid {
         omega: steplab::analysis::Interval { lo: 0.0, hi: 3.0 },
@@ -943,5 +948,73 @@ fn csv_sweeps_stream_in_order_and_do_not_depend_on_the_thread_count() {
             assert_eq!(row[2].parse::<f64>().unwrap(), p.delta);
             assert_eq!(&row[3], p.class.name());
         }
+    }
+}
+
+#[test]
+fn summaries_do_not_depend_on_the_thread_count_or_the_instruction_set() {
+    // One method per kind of kernel: explicit and implicit 2×2, 3×3, 4×4; a
+    // resolution that is not a multiple of any lane count.
+    let args = [
+        "sweep",
+        "-m",
+        "symplectic-euler",
+        "-m",
+        "trapezoidal",
+        "-m",
+        "hht-alpha:alpha=-0.1",
+        "-m",
+        "bdf2",
+        "-r",
+        "203",
+        "--omega",
+        "0:3",
+        "--delta",
+        "0:6",
+        "--format",
+        "json",
+    ];
+    let run = |threads: &str, simd: &str| {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_steplab"))
+            .args(args)
+            .env("RAYON_NUM_THREADS", threads)
+            .env("STEPLAB_SIMD", simd)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        o.stdout
+    };
+    let reference = run("2", "on");
+    for (threads, simd) in [("1", "on"), ("1", "off"), ("2", "off")] {
+        assert!(
+            run(threads, simd) == reference,
+            "JSON differs with {threads} thread(s), SIMD {simd}"
+        );
+    }
+    let summary = [
+        "sweep",
+        "-m",
+        "rk4",
+        "-m",
+        "wbz-alpha:alpha=-0.1",
+        "-r",
+        "203",
+    ];
+    let run = |threads: &str, simd: &str| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_steplab"))
+            .args(summary)
+            .env("RAYON_NUM_THREADS", threads)
+            .env("STEPLAB_SIMD", simd)
+            .output()
+            .unwrap()
+            .stdout
+    };
+    let reference = run("2", "on");
+    assert!(!reference.is_empty());
+    for (threads, simd) in [("1", "on"), ("1", "off"), ("2", "off")] {
+        assert!(
+            run(threads, simd) == reference,
+            "summary differs with {threads}, {simd}"
+        );
     }
 }

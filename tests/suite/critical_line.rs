@@ -112,3 +112,62 @@ fn eig_and_sweep_agree_on_the_critical_line() {
         }
     }
 }
+
+/// Every point of a grid through both kernels of `sweep` (counts only, and
+/// points) against `eig`'s class, for one method of each kind of state and
+/// solve; the resolution is a multiple of no lane count, and the diagonal
+/// `(Ω_i, δ_i)` is the critical line δ = 2Ω.
+#[test]
+fn both_sweep_kernels_give_eig_s_class_at_every_point() {
+    let n = 203;
+    let grid = Grid {
+        omega: Interval { lo: 0.0, hi: 2.5 },
+        delta: Interval { lo: 0.0, hi: 5.0 },
+        resolution: n,
+    };
+    // With how many classes each method meets on the grid: the decision is
+    // tested across a boundary wherever the theory puts one there (the
+    // α family's spurious root is negative: oscillating everywhere it is stable).
+    for (spec, classes) in [
+        ("symplectic-euler", 3),
+        ("forward-euler", 3),
+        ("rk4", 3),
+        ("backward-euler", 2),
+        ("trapezoidal", 2),
+        ("central-difference", 3),
+        ("generalized-alpha:rho=0.8", 1),
+        ("wilson-theta:theta=1.4", 2),
+        ("bdf2", 2),
+        ("stormer-verlet", 3),
+    ] {
+        let m: Method = spec.parse().unwrap();
+        let sweep = BuiltinSweep {
+            grid: &grid,
+            tol: 1e-12,
+            row_done: &|| {},
+        };
+        let points = sweep.points(&m);
+        let mut counts = [0u64; 3];
+        for (k, p) in points.iter().enumerate() {
+            let (i, j) = (k % n, k / n);
+            assert_eq!(
+                (p.omega, p.delta),
+                (grid.omega.point(i, n), grid.delta.point(j, n))
+            );
+            let class = spectrum(&m, p.omega, p.delta).unwrap().class;
+            assert_eq!(p.class, class, "{spec} at Ω = {}, δ = {}", p.omega, p.delta);
+            counts[class as usize] += 1;
+        }
+        let c = sweep.counts(&m);
+        assert_eq!(
+            [c.unstable, c.stable_oscillating, c.stable_monotone],
+            counts,
+            "{spec}: the counting kernel disagrees with eig"
+        );
+        assert_eq!(
+            counts.iter().filter(|c| **c > 0).count(),
+            classes,
+            "{spec}: {counts:?}"
+        );
+    }
+}
