@@ -200,9 +200,9 @@ pub fn lane_matrix<const S: usize, const L: usize>(
         size: S,
         entries: [[0.0; MAX_STATE]; MAX_STATE],
     };
-    for i in 0..S {
-        for j in 0..S {
-            m.entries[i][j] = g[i][j].0[l];
+    for (row, lanes) in m.entries.iter_mut().zip(g) {
+        for (entry, lane) in row.iter_mut().zip(lanes) {
+            *entry = lane.0[l];
         }
     }
     m
