@@ -28,6 +28,41 @@ fn particles(n: usize) -> Particles {
     p
 }
 
+/// YARDSTICK, not used by the product: the cheapest update that still reads
+/// and writes every particle's x, v and age (drift, gravity kick, ageing).
+struct Floor<'a> {
+    x: &'a mut [[f64; 2]],
+    v: &'a mut [[f64; 2]],
+    age: &'a mut [f64],
+    dt: f64,
+}
+
+impl steplab::simd::LaneKernel for Floor<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run<const L: usize>(self) {
+        let dt = self.dt;
+        let kick: [f64; L] = std::array::from_fn(|l| if l % 2 == 1 { -9.81 * dt } else { 0.0 });
+        let xs = self.x.as_flattened_mut().chunks_exact_mut(L);
+        for (x, v) in xs.zip(self.v.as_flattened_mut().chunks_exact_mut(L)) {
+            steplab::simd::keep_lanes_in_registers();
+            // Loaded whole into registers (as steplab's kernel does), so the
+            // compiler need not fear that x and v overlap.
+            let (x, v): (&mut [f64; L], &mut [f64; L]) =
+                (x.try_into().unwrap(), v.try_into().unwrap());
+            let (mut xl, mut vl) = (*x, *v);
+            for l in 0..L {
+                xl[l] += dt * vl[l];
+                vl[l] += kick[l];
+            }
+            (*x, *v) = (xl, vl);
+        }
+        for a in self.age.iter_mut() {
+            *a += dt;
+        }
+    }
+}
+
 fn median_rate(n: usize, mut pass: impl FnMut()) -> f64 {
     pass(); // warm the caches and the thread pool
     let mut secs: Vec<f64> = (0..RUNS)
@@ -44,20 +79,20 @@ fn median_rate(n: usize, mut pass: impl FnMut()) -> f64 {
 fn main() {
     let dt = 0.01;
     println!(
-        "{} threads, median of {RUNS} passes, million particle-steps per second",
-        rayon::current_num_threads()
+        "{} threads, median of {RUNS} passes, million particle-steps per second; lane kernels: {}",
+        rayon::current_num_threads(),
+        steplab::simd::isa().name()
     );
     for n in [100_000, 1_000_000] {
         let mut p = particles(n);
-        // The floor: read and write x, v and age once, as every step must.
+        // The floor: read and write x, v and age once, as every step must,
+        // in the same chunks and with the same instruction set as steplab.
         let floor = median_rate(n, || {
-            (p.x.par_iter_mut(), p.v.par_iter_mut(), p.age.par_iter_mut())
-                .into_par_iter()
-                .for_each(|(x, v, age)| {
-                    x[0] += dt * v[0];
-                    x[1] += dt * v[1];
-                    v[1] -= dt * 9.81;
-                    *age += dt;
+            p.x.par_chunks_mut(4096)
+                .zip(p.v.par_chunks_mut(4096))
+                .zip(p.age.par_chunks_mut(4096))
+                .for_each(|((x, v), age)| {
+                    steplab::simd::dispatch(Floor { x, v, age, dt });
                 });
             black_box(&p.x);
         });

@@ -102,3 +102,15 @@ fn run_avx512<K: LaneKernel>(kernel: K) -> K::Output {
 fn run_avx2<K: LaneKernel>(kernel: K) -> K::Output {
     kernel.run::<4>()
 }
+
+/// Put at the top of a loop whose body already works on `L` lanes: an empty
+/// `asm!` (no memory, no flags, no effect) that the loop vectoriser cannot
+/// widen, so it leaves the loop alone instead of vectorising *across*
+/// iterations with gathers and scatters — measured 2× slower for
+/// symplectic Euler's particle update — and the lanes of one iteration are
+/// vectorised together.
+#[inline(always)]
+pub fn keep_lanes_in_registers() {
+    // SAFETY: an empty instruction sequence that touches no memory, stack or flags.
+    unsafe { std::arch::asm!("", options(nomem, nostack, preserves_flags)) }
+}

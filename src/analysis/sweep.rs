@@ -183,6 +183,7 @@ fn walk_chunks<M, V, const S: usize, const L: usize>(
 {
     // `omegas` is a whole number of chunks (see `column_omegas`).
     for (c, omega) in omegas.chunks_exact(L).enumerate() {
+        simd::keep_lanes_in_registers();
         let omega: &[f64; L] = omega.try_into().expect("chunks of L");
         let g = if omega.contains(&0.0) {
             None

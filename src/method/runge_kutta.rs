@@ -83,18 +83,30 @@ impl<const S: usize> Integrator for ExplicitRk<S> {
         state: &mut State<V>,
         dt: f64,
     ) -> Result<(), StepError> {
+        const { assert!(S <= 4, "the stages are unrolled up to four") };
         // k_i = (kx_i, kv_i) = (v_i, a(x_i, v_i)).
         let mut kx: [V; S] = std::array::from_fn(|_| state.x.zeros_like());
         let mut kv: [V; S] = std::array::from_fn(|_| state.x.zeros_like());
-        for i in 0..S {
-            let (xi, vi) = stage_point(state, &self.a[i][..i], &kx, &kv, dt);
-            kv[i] = match (i, state.accel.take()) {
-                // The first stage is a(x_n, v_n): reuse it when the caller has it.
-                (0, Some(a)) => a,
-                _ => force.accel(&xi, &vi, state.t + self.c[i] * dt),
+        // Unrolled (stage `i` written out for each constant `i`), so that the
+        // built-in tableaux' coefficients are constants in the compiled step:
+        // zero entries vanish and the stages stay in registers.
+        macro_rules! stage {
+            ($i:literal) => {
+                if $i < S {
+                    let (xi, vi) = stage_point(state, &self.a[$i][..$i], &kx, &kv, dt);
+                    kv[$i] = match ($i, state.accel.take()) {
+                        // The first stage is a(x_n, v_n): reuse it when the caller has it.
+                        (0, Some(a)) => a,
+                        _ => force.accel(&xi, &vi, state.t + self.c[$i] * dt),
+                    };
+                    kx[$i] = vi;
+                }
             };
-            kx[i] = vi;
         }
+        stage!(0);
+        stage!(1);
+        stage!(2);
+        stage!(3);
         advance(state, &self.b, &kx, &kv, dt);
         Ok(())
     }

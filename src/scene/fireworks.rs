@@ -11,9 +11,12 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
+use faer::Mat;
+
 use super::GravityDrag;
-use crate::method::{Integrator, State};
-use crate::model::{StepError, VecN};
+use crate::method::{Integrator, Method, MethodVisitor, State};
+use crate::model::{Force, StepError, VecN};
+use crate::simd::{self, LaneKernel};
 
 /// SplitMix64: a tiny, well-mixed generator; the same seed gives the same show.
 #[derive(Clone, Debug)]
@@ -133,41 +136,159 @@ pub const GRAVITY: [f64; 2] = [0.0, -9.81];
 const CHUNK: usize = 4096;
 
 /// Steps every particle once: the method's step on each particle's (x, v).
-/// Parallel over chunks of particles; nothing is allocated per particle.
-pub fn step_particles<M: Integrator>(
-    method: &M,
+/// The family is dispatched once ([`Method::visit`]); then, in parallel over
+/// chunks of particles, the step runs on several particles at once — lanes
+/// over the structure of arrays, with the instruction set of [`simd`] — and
+/// on the last few one at a time. Lanes never mix, so every particle's result
+/// is bit for bit its own step on a 2D [`VecN`]. Nothing is allocated.
+pub fn step_particles(
+    method: &Method,
     p: &mut Particles,
     drag: f64,
     t: f64,
     dt: f64,
 ) -> Result<(), StepError> {
-    let rocket_drag = GravityDrag {
-        g: GRAVITY,
-        c: 0.1 * drag,
-    };
-    let spark_drag = GravityDrag {
-        g: GRAVITY,
-        c: drag,
-    };
-    p.x.par_chunks_mut(CHUNK)
-        .zip(p.v.par_chunks_mut(CHUNK))
-        .zip(p.age.par_chunks_mut(CHUNK))
-        .zip(p.rocket.par_chunks(CHUNK))
-        .try_for_each(|(((xs, vs), ages), rockets)| {
-            for i in 0..xs.len() {
-                let force = if rockets[i] {
-                    &rocket_drag
-                } else {
-                    &spark_drag
-                };
-                let mut s = State::new(VecN(xs[i]), VecN(vs[i]), t);
-                method.step(force, &mut s, dt)?;
-                xs[i] = s.x.0;
-                vs[i] = s.v.0;
-                ages[i] += dt;
-            }
-            Ok(())
-        })
+    struct Step<'a> {
+        particles: &'a mut Particles,
+        drag: f64,
+        t: f64,
+        dt: f64,
+    }
+    impl MethodVisitor for Step<'_> {
+        type Output = Result<(), StepError>;
+        fn visit<M: Integrator>(self, method: &M) -> Result<(), StepError> {
+            let p = self.particles;
+            let (drag, t, dt) = (self.drag, self.t, self.dt);
+            p.x.par_chunks_mut(CHUNK)
+                .zip(p.v.par_chunks_mut(CHUNK))
+                .zip(p.age.par_chunks_mut(CHUNK))
+                .zip(p.rocket.par_chunks(CHUNK))
+                .try_for_each(|(((x, v), age), rocket)| {
+                    simd::dispatch(ParticleChunk {
+                        method,
+                        x,
+                        v,
+                        age,
+                        rocket,
+                        drag,
+                        t,
+                        dt,
+                    })
+                })
+        }
+    }
+    method.visit(Step {
+        particles: p,
+        drag,
+        t,
+        dt,
+    })
+}
+
+/// One parallel task of [`step_particles`].
+struct ParticleChunk<'a, M> {
+    method: &'a M,
+    x: &'a mut [[f64; 2]],
+    v: &'a mut [[f64; 2]],
+    age: &'a mut [f64],
+    rocket: &'a [bool],
+    drag: f64,
+    t: f64,
+    dt: f64,
+}
+
+impl<M: Integrator> LaneKernel for ParticleChunk<'_, M> {
+    type Output = Result<(), StepError>;
+
+    /// `L` lanes hold `L/2` particles, `(x₀, y₀, x₁, y₁, …)`: exactly the
+    /// memory of `L/2` consecutive `[f64; 2]`, so loads and stores are whole vectors.
+    #[inline(always)]
+    fn run<const L: usize>(self) -> Result<(), StepError> {
+        let ParticleChunk {
+            method,
+            x,
+            v,
+            age,
+            rocket,
+            drag,
+            t,
+            dt,
+        } = self;
+        let per = L / 2;
+        // Rockets have a tenth of the sparks' drag (as `GravityDrag` below).
+        let (rocket_c, spark_c) = (0.1 * drag, drag);
+        let lanes = x.as_flattened_mut().chunks_exact_mut(L);
+        let groups = lanes
+            .zip(v.as_flattened_mut().chunks_exact_mut(L))
+            .zip(rocket.chunks_exact(per));
+        for ((xs, vs), rockets) in groups {
+            simd::keep_lanes_in_registers();
+            let force = LaneGravityDrag::<L> {
+                g: std::array::from_fn(|l| GRAVITY[l % 2]),
+                c: std::array::from_fn(|l| if rockets[l / 2] { rocket_c } else { spark_c }),
+            };
+            let xs: &mut [f64; L] = xs.try_into().expect("chunks of L");
+            let vs: &mut [f64; L] = vs.try_into().expect("chunks of L");
+            let mut s = State::new(VecN(*xs), VecN(*vs), t);
+            method.step(&force, &mut s, dt)?;
+            *xs = s.x.0;
+            *vs = s.v.0;
+        }
+        let whole = x.len() / per * per;
+        for i in whole..x.len() {
+            let c = if rocket[i] { rocket_c } else { spark_c };
+            let mut s = State::new(VecN(x[i]), VecN(v[i]), t);
+            method.step(&GravityDrag { g: GRAVITY, c }, &mut s, dt)?;
+            x[i] = s.x.0;
+            v[i] = s.v.0;
+        }
+        for a in age.iter_mut() {
+            *a += dt;
+        }
+        Ok(())
+    }
+}
+
+/// [`GravityDrag`] on `L/2` particles side by side: `a_l = g_l − c_l·v_l`,
+/// the same expressions lane by lane, so each particle's step is bit for bit
+/// its own.
+#[derive(Clone, Copy, Debug)]
+struct LaneGravityDrag<const L: usize> {
+    g: [f64; L],
+    c: [f64; L],
+}
+
+impl<const L: usize> Force<VecN<L>> for LaneGravityDrag<L> {
+    #[inline(always)]
+    fn accel(&self, _x: &VecN<L>, v: &VecN<L>, _t: f64) -> VecN<L> {
+        VecN(std::array::from_fn(|l| self.g[l] - self.c[l] * v.0[l]))
+    }
+    #[inline(always)]
+    fn solve_linearised(
+        &self,
+        _x: &VecN<L>,
+        _v: &VecN<L>,
+        _t: f64,
+        _cx: f64,
+        cv: f64,
+        r: &VecN<L>,
+    ) -> Result<VecN<L>, StepError> {
+        Ok(VecN(std::array::from_fn(|l| {
+            r.0[l] / (1.0 + cv * self.c[l])
+        })))
+    }
+    fn jacobians(&self, _x: &VecN<L>, _v: &VecN<L>, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+        Some((
+            Mat::zeros(L, L),
+            Mat::from_fn(L, L, |i, j| if i == j { -self.c[i] } else { 0.0 }),
+        ))
+    }
+    fn is_linear(&self) -> bool {
+        true
+    }
+    fn is_velocity_free(&self) -> bool {
+        self.c.iter().all(|c| *c == 0.0)
+    }
 }
 
 /// A fireworks show in progress.
@@ -226,7 +347,7 @@ impl Fireworks {
     }
 
     /// Advances the show by `dt`: launches, steps, bursts at apex, deaths.
-    pub fn step<M: Integrator>(&mut self, method: &M, dt: f64) -> Result<(), StepError> {
+    pub fn step(&mut self, method: &Method, dt: f64) -> Result<(), StepError> {
         self.dt = dt;
         while self.launches.last().is_some_and(|l| *l <= self.t) {
             self.launches.pop();

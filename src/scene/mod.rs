@@ -16,7 +16,7 @@ use serde::Serialize;
 
 pub use builtin::{BuiltinScene, EXACT_SCENE_NAMES, SCENE_NAMES};
 pub use chain::{Chain, ChainForce, step_limit as chain_step_limit};
-pub use fireworks::{Fireworks, FireworksOptions, Particles, SplitMix64, step_particles};
+pub use fireworks::{Fireworks, FireworksOptions, GRAVITY, Particles, SplitMix64, step_particles};
 pub use orbit::{KeplerForce, Orbit};
 pub use oscillator::Oscillator;
 pub use projectile::{GravityDrag, Projectile};

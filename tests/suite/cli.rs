@@ -612,6 +612,25 @@ fn simulate_converge_and_work_precision_from_the_command_line() {
     let first = fw(());
     assert!(first["particle_steps"].as_u64().unwrap() > 0);
     assert_eq!(first, fw(()));
+    // … and in the instruction set the lanes run with.
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_steplab"))
+        .args([
+            "simulate",
+            "--scene",
+            "fireworks",
+            "-m",
+            "symplectic-euler",
+            "--steps",
+            "600",
+            "--format",
+            "json",
+        ])
+        .env("STEPLAB_SIMD", "off")
+        .output()
+        .unwrap();
+    let mut off: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    off["wall_seconds"] = serde_json::Value::Null;
+    assert_eq!(first, off, "fireworks differs with STEPLAB_SIMD=off");
     // converge: JSON [{method, order}].
     let o = steplab(&[
         "converge",

@@ -329,3 +329,53 @@ fn every_method_keeps_its_order_under_a_time_dependent_force() {
         );
     }
 }
+
+/// The particle manager steps several particles per vector (lanes over the
+/// structure of arrays): every particle must come out bit for bit as its own
+/// step on a 2D state, for every method fireworks accepts, with rockets and
+/// sparks mixed and a count that fills no whole number of lanes or chunks.
+#[test]
+fn fireworks_lanes_step_every_particle_exactly_as_alone() {
+    use steplab::method::{Integrator, State};
+    use steplab::model::VecN;
+    use steplab::scene::{GRAVITY, GravityDrag, Particles, SplitMix64, step_particles};
+    let mut rng = SplitMix64::new(3);
+    let mut p = Particles::default();
+    let n = 4096 + 4096 + 7;
+    for i in 0..n {
+        p.x.push([rng.uniform(-50.0, 50.0), rng.uniform(0.0, 80.0)]);
+        p.v.push([rng.uniform(-10.0, 10.0), rng.uniform(-10.0, 10.0)]);
+        p.age.push(rng.uniform(0.0, 1.0));
+        p.life.push(2.0);
+        p.hue.push(0.5);
+        p.rocket.push(rng.uniform(0.0, 1.0) < 0.3);
+        p.id.push(i as u32);
+    }
+    let (drag, t, dt) = (0.8, 1.5, 0.01);
+    for method in Method::builtin()
+        .into_iter()
+        .filter(|m| m.state_size() == 2)
+    {
+        let mut lanes = p.clone();
+        step_particles(&method, &mut lanes, drag, t, dt).unwrap();
+        for i in 0..n {
+            let c = if p.rocket[i] { 0.1 * drag } else { drag };
+            let mut s = State::new(VecN(p.x[i]), VecN(p.v[i]), t);
+            method
+                .step(&GravityDrag { g: GRAVITY, c }, &mut s, dt)
+                .unwrap();
+            let name = method.name();
+            assert_eq!(
+                lanes.x[i].map(f64::to_bits),
+                s.x.0.map(f64::to_bits),
+                "{name} x[{i}]"
+            );
+            assert_eq!(
+                lanes.v[i].map(f64::to_bits),
+                s.v.0.map(f64::to_bits),
+                "{name} v[{i}]"
+            );
+            assert_eq!(lanes.age[i], p.age[i] + dt);
+        }
+    }
+}
