@@ -50,7 +50,8 @@ impl<V: Vector> ImplicitStage<'_, V> {
     /// Solves the stage by Newton's method from `guess` (ignored for a linear force).
     ///
     /// For a linear force one iteration is exact, so exactly one is taken
-    /// (no convergence test that round-off at large stiffness could fail).
+    /// (no convergence test that round-off at large stiffness could fail),
+    /// with one force evaluation: the force at the solution is `(u − b)/s`.
     /// When the unknown does not enter the force (`cx = 0` and a velocity-free
     /// force) the equation is explicit and takes one evaluation.
     #[inline(always)]
@@ -87,6 +88,14 @@ impl<V: Vector> ImplicitStage<'_, V> {
                 &residual,
             )?;
             u.axpy(-1.0, &du);
+            if linear && self.s != 0.0 {
+                // The equation itself gives the new force, a = (u − b)/s: no
+                // second evaluation (half the evaluations of a step with a
+                // cached start), and no stiffness times the round-off of x̂ + cx·u.
+                let (x, v) = self.end_state(&u);
+                let a = u.plus(&[(-1.0, self.b)]).scaled(1.0 / self.s);
+                return Ok(StageSolution { u, x, v, a });
+            }
             converged = linear
                 || du.norm_inf() <= NEWTON_RELATIVE_TOLERANCE * u.norm_inf().max(f64::MIN_POSITIVE);
             if !u.is_finite() {

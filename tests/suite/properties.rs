@@ -284,11 +284,13 @@ fn costs_are_measured_from_the_step() {
         ("leapfrog", 0.0, (1, 0)),
         // Explicit for a velocity-free force, one solve with damping.
         ("central-difference", 0.0, (1, 0)),
-        ("central-difference", 0.5, (2, 1)),
-        // Linear force: one direct solve, one evaluation at the result (reused next step).
-        ("backward-euler", 0.5, (2, 1)),
-        ("trapezoidal", 0.5, (2, 1)),
-        ("fox-goodwin", 0.0, (2, 1)),
+        ("central-difference", 0.5, (1, 1)),
+        // Linear force: one direct solve and one evaluation, at the start of
+        // the solve; the force at the result follows from the equation
+        // (a₊ = (u − b)/s) and is reused by the next step.
+        ("backward-euler", 0.5, (1, 1)),
+        ("trapezoidal", 0.5, (1, 1)),
+        ("fox-goodwin", 0.0, (1, 1)),
     ];
     for (spec, delta, expected) in cases {
         assert_eq!(
