@@ -186,6 +186,101 @@ impl Decision2 {
     }
 }
 
+/// A safety factor on the round-off bounds of [`Decision3`].
+pub const DECISION3_ROUND_OFF: f64 = 128.0 * f64::EPSILON;
+
+/// The class of a 3×3 `G` decided from its characteristic polynomial
+/// `p(λ) = λ³ + a·λ² + b·λ + c` (`a = −tr G`, `b` the sum of the principal
+/// 2×2 minors, `c = −det G`) instead of its eigenvalues, with no root,
+/// division or branch, so that lanes of a sweep vectorise — where round-off
+/// cannot change the answer:
+///
+/// - **stable**, every root in `|λ| ≤ r = 1 + tol`: Jury's conditions on
+///   `q(z) = p(r·z)/r³ = z³ + A·z² + B·z + C`: `q(1) ≥ 0`, `−q(−1) ≥ 0`,
+///   `|C| ≤ 1`, `1 − C² ≥ |B − A·C|`;
+/// - **real and non-negative**: the discriminant
+///   `D = 18abc − 4a³c + a²b² − 4b³ − 27c² > 0` (three distinct real roots)
+///   and, the roots being real, Descartes' rule on `p(μ − tol)`: its
+///   coefficients alternate in sign (every root `≥ −tol`).
+///
+/// Each quantity is trusted only beyond its round-off bound,
+/// [`DECISION3_ROUND_OFF`] times the size of the terms it is made of
+/// (`(1 + max|g_ij|)^k` for a polynomial of degree `k` in the entries).
+/// Closer to a boundary — near Ω = 0, where two roots approach 1 and `q(1)`
+/// is as small as its round-off; at multiple roots, where `D` is — `decided`
+/// is false and the eigenvalues decide (faer, with clusters merged).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Decision3 {
+    /// `ρ ≤ 1 + tol` (where `decided`).
+    pub stable: bool,
+    /// Every eigenvalue real and `≥ −tol` (where `decided`).
+    pub real_non_negative: bool,
+    /// Round-off cannot change the two flags' class.
+    pub decided: bool,
+}
+
+impl Decision3 {
+    /// The decision for `m` (see the type's docs).
+    #[inline(always)]
+    pub fn new(m: &[[f64; 3]; 3], tol: f64) -> Self {
+        let [[g00, g01, g02], [g10, g11, g12], [g20, g21, g22]] = *m;
+        let size = 1.0
+            + [g00, g01, g02, g10, g11, g12, g20, g21, g22]
+                .iter()
+                .fold(0.0_f64, |s, g| s.max(g.abs()));
+        let (s2, s3) = (size * size, size * size * size);
+        let bound = |degree: f64| DECISION3_ROUND_OFF * degree;
+        let a = -(g00 + g11 + g22);
+        let b = (g00 * g11 - g01 * g10) + (g00 * g22 - g02 * g20) + (g11 * g22 - g12 * g21);
+        let det = g00 * (g11 * g22 - g12 * g21) - g01 * (g10 * g22 - g12 * g20)
+            + g02 * (g10 * g21 - g11 * g20);
+        let c = -det;
+        let r = 1.0 + tol;
+        let (ca, cb, cc) = (a / r, b / (r * r), c / (r * r * r));
+        // Each condition x ≥ 0, with its round-off bound e: decided where |x| > e.
+        let conditions = [
+            (1.0 + ca + cb + cc, bound(s3)),
+            (1.0 - ca + cb - cc, bound(s3)),
+            (1.0 - cc.abs(), bound(s3)),
+            (1.0 - cc * cc - (cb - ca * cc).abs(), bound(s3 * s3)),
+        ];
+        let stable = conditions
+            .iter()
+            .fold(true, |all, (x, _)| all & (*x >= 0.0));
+        let stability_decided = conditions
+            .iter()
+            .fold(true, |all, (x, e)| all & (x.abs() > *e));
+        // One violated condition beyond round-off decides "unstable" alone.
+        let surely_unstable = conditions
+            .iter()
+            .fold(false, |any, (x, e)| any | (*x < -*e));
+        let disc =
+            18.0 * a * b * c - 4.0 * a * a * a * c + a * a * b * b - 4.0 * b * b * b - 27.0 * c * c;
+        let disc_bound = bound(s3 * s3);
+        let t = tol;
+        let shifted = [
+            -(a - 3.0 * t),
+            b - 2.0 * a * t + 3.0 * t * t,
+            -(c - b * t + a * t * t - t * t * t),
+        ];
+        let non_negative = shifted.iter().fold(true, |all, x| all & (*x >= 0.0));
+        let signs_decided = shifted
+            .iter()
+            .zip([bound(size), bound(s2), bound(s3)])
+            .fold(true, |all, (x, e)| all & (x.abs() > e));
+        let complex = disc < -disc_bound;
+        let real = disc > disc_bound;
+        let finite = (size * s3 * s3).is_finite();
+        let decided =
+            finite & (surely_unstable | (stability_decided & (complex | (real & signs_decided))));
+        Decision3 {
+            stable: stable & !surely_unstable,
+            real_non_negative: real & non_negative,
+            decided,
+        }
+    }
+}
+
 /// The eigenvalues of a real 2×2 matrix (see [`Eig2`]).
 #[inline]
 pub fn eigenvalues_2x2(m: &Mat2) -> [Complex64; 2] {

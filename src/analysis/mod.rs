@@ -15,8 +15,8 @@ mod sweep;
 
 pub use advise::{Advice, Verdict, advise, cost_per_step};
 pub use eigen::{
-    CLUSTER_FACTOR, Decision2, Eig2, characteristic_polynomial, deflated_eigenvalues, det2,
-    eigenvalues, eigenvalues_2x2, eigenvalues_of, merge_clusters, polynomial_roots,
+    CLUSTER_FACTOR, Decision2, Decision3, Eig2, characteristic_polynomial, deflated_eigenvalues,
+    det2, eigenvalues, eigenvalues_2x2, eigenvalues_of, merge_clusters, polynomial_roots,
     spectral_radius,
 };
 pub use exact::{exact_oscillates, exact_propagator, one_step_map, step_error};

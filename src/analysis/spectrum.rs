@@ -4,7 +4,8 @@ use num_complex::Complex64;
 use serde::Serialize;
 
 use super::eigen::{
-    Decision2, Eig2, deflated_eigenvalues, deflated_roots, eigenvalues_of, spectral_radius,
+    Decision2, Decision3, Eig2, deflated_eigenvalues, deflated_roots, eigenvalues_of,
+    spectral_radius,
 };
 use super::linearise::{Amplification, Mat2, amplification_matrix};
 use crate::method::Integrator;
@@ -80,6 +81,24 @@ pub fn class_2x2(g: &Mat2, tol: f64) -> Class {
     }
 }
 
+/// The class of a 3×3 amplification matrix where its characteristic
+/// polynomial decides it beyond round-off ([`Decision3`]); `None` for other
+/// sizes and where it does not (then the eigenvalues decide).
+#[inline(always)]
+pub fn class_3x3(g: &Amplification, tol: f64) -> Option<Class> {
+    if g.size() != 3 {
+        return None;
+    }
+    let m = [
+        [g[0][0], g[0][1], g[0][2]],
+        [g[1][0], g[1][1], g[1][2]],
+        [g[2][0], g[2][1], g[2][2]],
+    ];
+    let d = Decision3::new(&m, tol);
+    d.decided
+        .then(|| class_of_decision(d.stable, d.real_non_negative))
+}
+
 /// The class from "stable" and "every eigenvalue real and non-negative".
 #[inline(always)]
 pub fn class_of_decision(stable: bool, real_non_negative: bool) -> Class {
@@ -136,7 +155,11 @@ pub fn classify_matrix(g: &Amplification, omega: f64, tol: f64) -> (Class, f64) 
         Some(m) => classify_2x2(&m, tol),
         None => {
             let eig = eigenvalues_of(g);
-            (classify(&eig, tol), spectral_radius(&eig))
+            let class = match class_3x3(g, tol) {
+                Some(class) => class,
+                None => classify(&eig, tol),
+            };
+            (class, spectral_radius(&eig))
         }
     }
 }

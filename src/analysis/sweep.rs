@@ -8,7 +8,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::eigen::Decision2;
+use super::eigen::{Decision2, Decision3};
 use super::linearise::{
     Amplification, MAX_STATE, amplification_lanes, amplification_matrix, lane_matrix,
 };
@@ -254,7 +254,32 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
                 return;
             }
         }
-        // Point by point: overflowed squares, larger states, failed steps, Ω = 0.
+        if let (3, Some(g)) = (S, g) {
+            let mut lane_unstable = [0.0; L];
+            let mut lane_monotone = [0.0; L];
+            let mut decided = true;
+            for l in 0..L {
+                let m: [[f64; 3]; 3] =
+                    std::array::from_fn(|i| std::array::from_fn(|j| g[i][j].0[l]));
+                let d = Decision3::new(&m, tol);
+                lane_unstable[l] = if d.stable { 0.0 } else { inside[l] };
+                lane_monotone[l] = if d.stable & d.real_non_negative {
+                    inside[l]
+                } else {
+                    0.0
+                };
+                decided &= d.decided;
+            }
+            if decided {
+                for l in 0..L {
+                    self.unstable[l] += lane_unstable[l];
+                    self.monotone[l] += lane_monotone[l];
+                }
+                return;
+            }
+        }
+        // Point by point: overflowed squares, undecided 3×3 polynomials,
+        // larger states, failed steps, Ω = 0.
         for l in 0..L {
             let class = match g {
                 Some(g) => classify_matrix(&lane_matrix(g, l), omega[l], tol).0,

@@ -171,3 +171,55 @@ fn both_sweep_kernels_give_eig_s_class_at_every_point() {
         );
     }
 }
+
+/// The 3×3 class from the characteristic polynomial (Jury's conditions,
+/// the discriminant, Descartes' rule) against the class from faer's
+/// eigenvalues — two independent algorithms — wherever the polynomial
+/// claims to decide, for the 3×3 families over the plane from Ω = 1e-6 to
+/// 1e8; and it must decide almost everywhere, or the sweep would not be fast.
+#[test]
+fn the_cubic_decision_agrees_with_the_eigenvalues() {
+    use steplab::analysis::{Decision3, amplification_matrix, classify, eigenvalues_of};
+    // Logarithmic in Ω (the extremes, where roots cluster), then the
+    // default sweep's plane (0, 4]², where it must decide.
+    let log: Vec<f64> = (0..=56)
+        .map(|k| 10f64.powf(-6.0 + k as f64 / 4.0))
+        .collect();
+    let linear: Vec<f64> = (1..=40).map(|k| k as f64 * 0.1).collect();
+    let deltas: Vec<f64> = (0..=40).map(|k| k as f64 * 0.1).collect();
+    for spec in [
+        "generalized-alpha:rho=0.8",
+        "generalized-alpha:rho=0",
+        "hht-alpha:alpha=-0.3",
+        "wbz-alpha:alpha=-0.1",
+        "wilson-theta:theta=1.4",
+        "wilson-theta:theta=1.2",
+    ] {
+        let m: Method = spec.parse().unwrap();
+        let (mut decided, mut total) = (0, 0);
+        for (omega, linear_part) in log
+            .iter()
+            .map(|w| (w, false))
+            .chain(linear.iter().map(|w| (w, true)))
+        {
+            let omega = *omega;
+            for &delta in &deltas {
+                let g = amplification_matrix(&m, omega, delta).unwrap();
+                let rows: [[f64; 3]; 3] = std::array::from_fn(|i| [g[i][0], g[i][1], g[i][2]]);
+                let d = Decision3::new(&rows, 1e-12);
+                total += usize::from(linear_part);
+                if !d.decided {
+                    continue;
+                }
+                decided += usize::from(linear_part);
+                let expected = classify(&eigenvalues_of(&g), 1e-12);
+                let class = steplab::analysis::class_of_decision(d.stable, d.real_non_negative);
+                assert_eq!(class, expected, "{spec} at Ω = {omega}, δ = {delta}");
+            }
+        }
+        assert!(
+            decided * 10 > total * 9,
+            "{spec}: decided {decided} of {total} on (0, 4]²"
+        );
+    }
+}
