@@ -15,9 +15,9 @@ mod sweep;
 
 pub use advise::{Advice, Verdict, advise, cost_per_step};
 pub use eigen::{
-    CLUSTER_FACTOR, Decision2, Decision3, Eig2, characteristic_polynomial, deflated_eigenvalues,
-    det2, eigenvalues, eigenvalues_2x2, eigenvalues_of, merge_clusters, polynomial_roots,
-    spectral_radius,
+    CLUSTER_FACTOR, DECISION3_ROUND_OFF, DOUBLE_ROOT_RELATIVE, Decision2, Decision3, Eig2,
+    characteristic_polynomial, deflated_eigenvalues, deflated_roots, det2, eigenvalues,
+    eigenvalues_2x2, eigenvalues_of, merge_clusters, polynomial_roots, spectral_radius,
 };
 pub use exact::{exact_oscillates, exact_propagator, one_step_map, step_error};
 pub use invariant::{energy_error_bounds, invariant_quadratic};

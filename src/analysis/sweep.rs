@@ -1,9 +1,12 @@
 //! Classifying an N×N grid of the (Ω, δ) plane, in parallel.
 //!
-//! For methods on `(x, v)` the inner loop allocates nothing: each point steps
-//! two basis vectors on four lanes at once (the method's own step, inlined)
-//! and takes the closed-form 2×2 eigenvalues. Methods with larger states
-//! (the α family, BDF2) take faer's eigenvalues point by point.
+//! A row is walked in chunks of `L` columns (8 on AVX-512, 4 otherwise; see
+//! [`crate::simd`]): the method's own step, inlined, runs on the basis vectors
+//! of all `L` points at once, and nothing is allocated. Counting decides a 2×2
+//! `G` by [`Decision2`] and a 3×3 one by [`Decision3`] on every lane, counts in
+//! vector registers; points that need more — Ω = 0 (the deflated rigid root),
+//! a 3×3 polynomial within round-off of a boundary, 4×4 states, overflow —
+//! go through [`classify_matrix`] one at a time, as `eig` does.
 
 use rayon::prelude::*;
 use serde::Serialize;
@@ -194,9 +197,9 @@ fn walk_chunks<M, V, const S: usize, const L: usize>(
     }
 }
 
-/// Class counts of one row: [`class_2x2`]'s decision on every lane at once
-/// for 2×2 states (no square root, no division, counts in registers),
-/// [`classify_matrix`] lane by lane beyond.
+/// Class counts of one row: [`Decision2`] / [`Decision3`] on every lane at
+/// once (no square root, no division, counts in registers), and
+/// [`classify_matrix`] lane by lane where those do not decide.
 #[derive(Clone, Copy)]
 struct CountRow<'a, M: ?Sized> {
     method: &'a M,
