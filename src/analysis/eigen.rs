@@ -207,8 +207,10 @@ pub const DECISION3_ROUND_OFF: f64 = 128.0 * f64::EPSILON;
 /// [`DECISION3_ROUND_OFF`] times the size of the terms it is made of
 /// (`(1 + max|g_ij|)^k` for a polynomial of degree `k` in the entries).
 /// Closer to a boundary — near Ω = 0, where two roots approach 1 and `q(1)`
-/// is as small as its round-off; at multiple roots, where `D` is — `decided`
-/// is false and the eigenvalues decide (faer, with clusters merged).
+/// is as small as its round-off; at multiple roots, where `D` is; a complex
+/// pair within `tol` of the real axis, whose `D` is of order tol² — `decided`
+/// is false and the eigenvalues decide (faer, with clusters merged, and the
+/// `|Im λ| ≤ tol` rule).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Decision3 {
     /// `ρ ≤ 1 + tol` (where `decided`).
