@@ -121,8 +121,8 @@ fn eig_and_sweep_agree_on_the_critical_line() {
 fn both_sweep_kernels_give_eig_s_class_at_every_point() {
     let n = 203;
     let grid = Grid {
-        omega: Interval { lo: 0.0, hi: 2.5 },
-        delta: Interval { lo: 0.0, hi: 5.0 },
+        omega: Interval { lo: 0.0, hi: 4.0 },
+        delta: Interval { lo: 0.0, hi: 8.0 },
         resolution: n,
     };
     // With how many classes each method meets on the grid: the decision is
@@ -137,6 +137,8 @@ fn both_sweep_kernels_give_eig_s_class_at_every_point() {
         ("central-difference", 3),
         ("generalized-alpha:rho=0.8", 1),
         ("wilson-theta:theta=1.4", 2),
+        // θ = 1 is linear acceleration on (x, v, a): unstable past Ω = 2√3.
+        ("wilson-theta:theta=1", 3),
         ("bdf2", 2),
         ("stormer-verlet", 3),
     ] {
