@@ -332,7 +332,20 @@ impl<M: Integrator + ?Sized> LaneKernel for CountRow<'_, M> {
         match self.method.layout().len() {
             2 => self.count::<2, L>(),
             3 => self.count::<3, L>(),
-            _ => self.count::<MAX_STATE, L>(),
+            // 4×4: faer's eigenvalues per point dominate; stepping lanes
+            // would only cost compile time.
+            _ => {
+                let mut counts = ClassCounts::default();
+                for &omega in &self.omegas[..self.columns] {
+                    let class = classify_point(self.method, omega, self.delta, self.tol).class;
+                    let (unstable, monotone) = indicators(class);
+                    counts.unstable += unstable as u64;
+                    counts.stable_monotone += monotone as u64;
+                }
+                counts.stable_oscillating =
+                    self.columns as u64 - counts.unstable - counts.stable_monotone;
+                counts
+            }
         }
     }
 }
@@ -425,13 +438,18 @@ fn fill_rows<M: Integrator + ?Sized>(
         .par_chunks_mut(n.max(1))
         .enumerate()
         .for_each(|(r, row)| {
-            simd::dispatch(PointsRow {
+            // Baseline instructions only: a point's ρ, det and its CSV or JSON
+            // text cost far more than its step, and three builds of this
+            // kernel per method would cost compile time for nothing. The
+            // results are the same bits on every instruction set.
+            PointsRow {
                 method,
                 omegas: &omegas,
                 delta: grid.delta.point(first + r, n),
                 tol,
                 row,
-            });
+            }
+            .run::<4>();
             row_done();
         });
 }
