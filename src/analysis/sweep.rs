@@ -332,20 +332,7 @@ impl<M: Integrator + ?Sized> LaneKernel for CountRow<'_, M> {
         match self.method.layout().len() {
             2 => self.count::<2, L>(),
             3 => self.count::<3, L>(),
-            // 4×4: faer's eigenvalues per point dominate; stepping lanes
-            // would only cost compile time.
-            _ => {
-                let mut counts = ClassCounts::default();
-                for &omega in &self.omegas[..self.columns] {
-                    let class = classify_point(self.method, omega, self.delta, self.tol).class;
-                    let (unstable, monotone) = indicators(class);
-                    counts.unstable += unstable as u64;
-                    counts.stable_monotone += monotone as u64;
-                }
-                counts.stable_oscillating =
-                    self.columns as u64 - counts.unstable - counts.stable_monotone;
-                counts
-            }
+            _ => self.count::<MAX_STATE, L>(),
         }
     }
 }
