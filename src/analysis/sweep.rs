@@ -332,8 +332,26 @@ impl<M: Integrator + ?Sized> LaneKernel for CountRow<'_, M> {
         match self.method.layout().len() {
             2 => self.count::<2, L>(),
             3 => self.count::<3, L>(),
-            _ => self.count::<MAX_STATE, L>(),
+            _ => self.count_point_by_point(),
         }
+    }
+}
+
+impl<M: Integrator + ?Sized> CountRow<'_, M> {
+    /// 4×4 states: faer's eigenvalues per point dominate, so no lanes (they
+    /// would only cost compile time). Out of line: inlined beside the lane
+    /// kernels it halved symplectic Euler's one-thread rate.
+    #[inline(never)]
+    fn count_point_by_point(&self) -> ClassCounts {
+        let mut counts = ClassCounts::default();
+        for &omega in &self.omegas[..self.columns] {
+            match classify_point(self.method, omega, self.delta, self.tol).class {
+                Class::Unstable => counts.unstable += 1,
+                Class::StableMonotone => counts.stable_monotone += 1,
+                Class::StableOscillating => counts.stable_oscillating += 1,
+            }
+        }
+        counts
     }
 }
 
