@@ -257,6 +257,9 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
                 return;
             }
         }
+        // The same shape as the 2×2 block above, on purpose: folded into one
+        // block through a shared per-lane helper, symplectic Euler's
+        // one-thread rate fell from 320 to 140 M points/s (an inliner cliff).
         if let (3, Some(g)) = (S, g) {
             let mut lane_unstable = [0.0; L];
             let mut lane_monotone = [0.0; L];
