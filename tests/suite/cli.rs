@@ -592,45 +592,32 @@ fn simulate_converge_and_work_precision_from_the_command_line() {
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["diverged"], true);
     assert!(v["steps_taken"].as_u64().unwrap() < 100_000);
-    // Fireworks runs, deterministically in everything but time.
-    let fw = |_: ()| {
-        let o = steplab(&[
-            "simulate",
-            "--scene",
-            "fireworks",
-            "-m",
-            "symplectic-euler",
-            "--steps",
-            "600",
-            "--format",
-            "json",
-        ]);
+    // Fireworks runs, deterministically in everything but time, and in the
+    // instruction set its lanes run with.
+    let fw = |simd: &str| {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_steplab"))
+            .args([
+                "simulate",
+                "--scene",
+                "fireworks",
+                "-m",
+                "symplectic-euler",
+                "--steps",
+                "600",
+                "--format",
+                "json",
+            ])
+            .env("STEPLAB_SIMD", simd)
+            .output()
+            .unwrap();
         let mut v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
         v["wall_seconds"] = serde_json::Value::Null;
         v
     };
-    let first = fw(());
+    let first = fw("on");
     assert!(first["particle_steps"].as_u64().unwrap() > 0);
-    assert_eq!(first, fw(()));
-    // … and in the instruction set the lanes run with.
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_steplab"))
-        .args([
-            "simulate",
-            "--scene",
-            "fireworks",
-            "-m",
-            "symplectic-euler",
-            "--steps",
-            "600",
-            "--format",
-            "json",
-        ])
-        .env("STEPLAB_SIMD", "off")
-        .output()
-        .unwrap();
-    let mut off: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    off["wall_seconds"] = serde_json::Value::Null;
-    assert_eq!(first, off, "fireworks differs with STEPLAB_SIMD=off");
+    assert_eq!(first, fw("on"));
+    assert_eq!(first, fw("off"), "fireworks differs with STEPLAB_SIMD=off");
     // converge: JSON [{method, order}].
     let o = steplab(&[
         "converge",
