@@ -1,7 +1,7 @@
 //! The command line: limits as the theory gives them, `check` exit codes, bad
 //! input (one line on stderr, exit 2, no panic), deterministic output.
 
-use crate::support::{steplab, temp_file};
+use crate::support::{steplab, steplab_stdout_with, temp_file};
 use std::process::Output;
 
 fn stdout(o: &Output) -> String {
@@ -595,8 +595,8 @@ fn simulate_converge_and_work_precision_from_the_command_line() {
     // Fireworks runs, deterministically in everything but time, and in the
     // instruction set its lanes run with.
     let fw = |simd: &str| {
-        let o = std::process::Command::new(env!("CARGO_BIN_EXE_steplab"))
-            .args([
+        let out = steplab_stdout_with(
+            &[
                 "simulate",
                 "--scene",
                 "fireworks",
@@ -606,11 +606,11 @@ fn simulate_converge_and_work_precision_from_the_command_line() {
                 "600",
                 "--format",
                 "json",
-            ])
-            .env("STEPLAB_SIMD", simd)
-            .output()
-            .unwrap();
-        let mut v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+            ],
+            "2",
+            simd,
+        );
+        let mut v: serde_json::Value = serde_json::from_slice(&out).unwrap();
         v["wall_seconds"] = serde_json::Value::Null;
         v
     };
@@ -920,16 +920,7 @@ fn csv_sweeps_stream_in_order_and_do_not_depend_on_the_thread_count() {
         "sweep", "-m", "rk4", "-m", "bdf2", "-r", "130", "--omega", "0:3", "--delta", "0:3",
         "--format", "csv",
     ];
-    let run = |threads: &str, simd: &str| {
-        let o = std::process::Command::new(env!("CARGO_BIN_EXE_steplab"))
-            .args(args)
-            .env("RAYON_NUM_THREADS", threads)
-            .env("STEPLAB_SIMD", simd)
-            .output()
-            .unwrap();
-        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-        o.stdout
-    };
+    let run = |threads: &str, simd: &str| steplab_stdout_with(&args, threads, simd);
     let (one, two) = (run("1", "on"), run("2", "on"));
     assert!(one == two, "CSV bytes differ between 1 and 2 threads");
     assert!(
@@ -980,16 +971,7 @@ fn summaries_do_not_depend_on_the_thread_count_or_the_instruction_set() {
         "--format",
         "json",
     ];
-    let run = |threads: &str, simd: &str| {
-        let o = std::process::Command::new(env!("CARGO_BIN_EXE_steplab"))
-            .args(args)
-            .env("RAYON_NUM_THREADS", threads)
-            .env("STEPLAB_SIMD", simd)
-            .output()
-            .unwrap();
-        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-        o.stdout
-    };
+    let run = |threads: &str, simd: &str| steplab_stdout_with(&args, threads, simd);
     let reference = run("2", "on");
     for (threads, simd) in [("1", "on"), ("1", "off"), ("2", "off")] {
         assert!(
@@ -1006,15 +988,7 @@ fn summaries_do_not_depend_on_the_thread_count_or_the_instruction_set() {
         "-r",
         "203",
     ];
-    let run = |threads: &str, simd: &str| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_steplab"))
-            .args(summary)
-            .env("RAYON_NUM_THREADS", threads)
-            .env("STEPLAB_SIMD", simd)
-            .output()
-            .unwrap()
-            .stdout
-    };
+    let run = |threads: &str, simd: &str| steplab_stdout_with(&summary, threads, simd);
     let reference = run("2", "on");
     assert!(!reference.is_empty());
     for (threads, simd) in [("1", "on"), ("1", "off"), ("2", "off")] {

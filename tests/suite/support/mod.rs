@@ -12,6 +12,24 @@ pub fn steplab(args: &[&str]) -> Output {
         .expect("run steplab")
 }
 
+/// Runs `steplab` with `args` on `threads` threads with the SIMD kernels
+/// `simd` ("on" or "off"), asserts success and returns standard output.
+pub fn steplab_stdout_with(args: &[&str], threads: &str, simd: &str) -> Vec<u8> {
+    let o = Command::new(env!("CARGO_BIN_EXE_steplab"))
+        .args(args)
+        .env("RAYON_NUM_THREADS", threads)
+        .env("STEPLAB_SIMD", simd)
+        .output()
+        .expect("run steplab");
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    o.stdout
+}
+
 /// A file with `text` in a temporary folder of this test binary, process and thread.
 pub fn temp_file(name: &str, text: &str) -> PathBuf {
     // One folder per test thread: files of one test sit together (a spec and
