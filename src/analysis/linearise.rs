@@ -190,6 +190,28 @@ pub fn amplification_lanes<M: Integrator + ?Sized, const S: usize, const L: usiz
     Ok(g)
 }
 
+/// [`amplification_lanes`] for the `(x, v)` layout ([`crate::method::XV`]),
+/// reading the fields directly: with no slot lookup the compiler keeps both
+/// probe states in registers (the slot form left them on the stack and copied
+/// `G` twice per chunk). Bit for bit the same matrices.
+#[inline(always)]
+pub fn amplification_lanes_xv<M: Integrator + ?Sized, const L: usize>(
+    method: &M,
+    omega: &[f64; L],
+    delta: &[f64; L],
+) -> Result<[[VecN<L>; 2]; 2], StepError> {
+    let force = LaneSprings {
+        k: std::array::from_fn(|l| omega[l] * omega[l]),
+        d: *delta,
+    };
+    let (zero, one) = (VecN([0.0; L]), VecN([1.0; L]));
+    let mut from_x = State::new(one, zero, 0.0);
+    method.step(&force, &mut from_x, 1.0)?;
+    let mut from_v = State::new(zero, one, 0.0);
+    method.step(&force, &mut from_v, 1.0)?;
+    Ok([[from_x.x, from_v.x], [from_x.v, from_v.v]])
+}
+
 /// Lane `l` of [`amplification_matrices`] as an [`Amplification`].
 #[inline]
 pub fn lane_matrix<const S: usize, const L: usize>(

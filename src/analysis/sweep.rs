@@ -13,7 +13,8 @@ use serde::Serialize;
 
 use super::eigen::{Decision2, Decision3};
 use super::linearise::{
-    Amplification, MAX_STATE, amplification_lanes, amplification_matrix, lane_matrix,
+    Amplification, MAX_STATE, amplification_lanes, amplification_lanes_xv, amplification_matrix,
+    lane_matrix,
 };
 use super::spectrum::{Class, class_of_matrix, classify_matrix};
 use crate::method::{Integrator, Method, MethodVisitor, Slot};
@@ -173,12 +174,36 @@ fn for_each_chunk<M, V, const S: usize, const L: usize>(
     let layout = method.layout();
     let slots: [Slot; S] = std::array::from_fn(|i| layout[i].slot);
     let omegas = &omegas[..columns.div_ceil(L) * L];
-    // The usual layout as constants, so that the state stays in registers.
     if S == 2 && slots[..] == [Slot::X, Slot::V] {
-        let xv = std::array::from_fn(|i| if i == 0 { Slot::X } else { Slot::V });
-        walk_chunks(method, xv, omegas, delta, visitor);
+        walk_chunks_xv(method, omegas, delta, visitor);
     } else {
         walk_chunks(method, slots, omegas, delta, visitor);
+    }
+}
+
+/// [`walk_chunks`] for the `(x, v)` layout, through [`amplification_lanes_xv`].
+#[inline(always)]
+fn walk_chunks_xv<M, V, const S: usize, const L: usize>(
+    method: &M,
+    omegas: &[f64],
+    delta: f64,
+    visitor: &mut V,
+) where
+    M: Integrator + ?Sized,
+    V: ChunkVisitor<S, L>,
+{
+    for (c, omega) in omegas.chunks_exact(L).enumerate() {
+        simd::keep_lanes_in_registers();
+        let omega: &[f64; L] = omega.try_into().expect("chunks of L");
+        let g = if omega.contains(&0.0) {
+            None
+        } else {
+            // S = 2 here; the indices only satisfy the type.
+            amplification_lanes_xv::<M, L>(method, omega, &[delta; L])
+                .ok()
+                .map(|g| std::array::from_fn(|i| std::array::from_fn(|j| g[i % 2][j % 2])))
+        };
+        visitor.chunk(c * L, omega, g.as_ref());
     }
 }
 
