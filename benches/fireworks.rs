@@ -11,7 +11,7 @@ use rayon::prelude::*;
 use steplab::method::Method;
 use steplab::scene::{Particles, SplitMix64, step_particles};
 
-const RUNS: usize = 7;
+const RUNS: usize = 15;
 
 fn particles(n: usize) -> Particles {
     let mut rng = SplitMix64::new(1);
@@ -63,57 +63,89 @@ impl steplab::simd::LaneKernel for Floor<'_> {
     }
 }
 
-fn median_rate(n: usize, mut pass: impl FnMut()) -> f64 {
-    pass(); // warm the caches and the thread pool
-    let mut secs: Vec<f64> = (0..RUNS)
-        .map(|_| {
-            let start = Instant::now();
-            pass();
-            start.elapsed().as_secs_f64()
-        })
+/// The floor's pass: read and write x, v and age once, as every step must,
+/// in the same chunks and with the same instruction set as steplab.
+fn floor_pass(p: &mut Particles, dt: f64) {
+    p.x.par_chunks_mut(4096)
+        .zip(p.v.par_chunks_mut(4096))
+        .zip(p.age.par_chunks_mut(4096))
+        .for_each(|((x, v), age)| {
+            steplab::simd::dispatch(Floor { x, v, age, dt });
+        });
+    black_box(&p.x);
+}
+
+fn seconds(p: &mut Particles, pass: &mut impl FnMut(&mut Particles)) -> f64 {
+    let start = Instant::now();
+    pass(p);
+    start.elapsed().as_secs_f64()
+}
+
+fn median(mut xs: Vec<f64>) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    xs[xs.len() / 2]
+}
+
+/// The method's and the floor's rates (particle-steps per second, medians)
+/// and the method's fraction of the floor: the median over `RUNS` pairs of
+/// passes run back to back, floor then method, so that both see the same
+/// load on this shared machine.
+fn paired_rates(
+    p: &mut Particles,
+    dt: f64,
+    mut pass: impl FnMut(&mut Particles),
+) -> (f64, f64, f64) {
+    let n = p.len() as f64;
+    let mut floor = |p: &mut Particles| floor_pass(p, dt);
+    // Warm the caches and the thread pool.
+    seconds(p, &mut floor);
+    seconds(p, &mut pass);
+    let pairs: Vec<(f64, f64)> = (0..RUNS)
+        .map(|_| (seconds(p, &mut floor), seconds(p, &mut pass)))
         .collect();
-    secs.sort_by(f64::total_cmp);
-    n as f64 / secs[RUNS / 2]
+    (
+        n / median(pairs.iter().map(|q| q.1).collect()),
+        n / median(pairs.iter().map(|q| q.0).collect()),
+        median(pairs.iter().map(|q| q.0 / q.1).collect()),
+    )
 }
 
 fn main() {
     let dt = 0.01;
     println!(
-        "{} threads, median of {RUNS} passes, million particle-steps per second; lane kernels: {}",
+        "{} threads, median of {RUNS} pairs (floor pass, method pass), million particle-steps per second; lane kernels: {}",
         rayon::current_num_threads(),
         steplab::simd::isa().name()
     );
-    for n in [100_000, 1_000_000] {
-        let mut p = particles(n);
-        // The floor: read and write x, v and age once, as every step must,
-        // in the same chunks and with the same instruction set as steplab.
-        let floor = median_rate(n, || {
-            p.x.par_chunks_mut(4096)
-                .zip(p.v.par_chunks_mut(4096))
-                .zip(p.age.par_chunks_mut(4096))
-                .for_each(|((x, v), age)| {
-                    steplab::simd::dispatch(Floor { x, v, age, dt });
-                });
-            black_box(&p.x);
-        });
-        println!("{n:>9} particles: memory-bound floor {:8.1}", floor / 1e6);
-        for spec in [
+    // `cargo bench --bench fireworks -- rk4`: only those methods.
+    let mut specs: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    if specs.is_empty() {
+        specs = [
             "forward-euler",
             "symplectic-euler",
             "leapfrog",
             "central-difference",
             "rk4",
             "trapezoidal",
-        ] {
-            let method: Method = spec.parse().unwrap();
-            let rate = median_rate(n, || {
-                step_particles(&method, &mut p, 0.8, 0.0, dt).unwrap();
+        ]
+        .map(String::from)
+        .to_vec();
+    }
+    for n in [100_000, 1_000_000] {
+        let mut p = particles(n);
+        for spec in &specs {
+            let method: Method = spec.parse().expect("a method spec");
+            let (rate, floor, fraction) = paired_rates(&mut p, dt, |p| {
+                step_particles(&method, p, 0.8, 0.0, dt).unwrap();
                 black_box(&p.x);
             });
             println!(
-                "{n:>9} particles: {spec:<20} {:8.1}  ({:.2} of the floor)",
+                "{n:>9} particles: {spec:<20} {:8.1}  floor {:8.1}  ({fraction:.2} of the floor)",
                 rate / 1e6,
-                rate / floor
+                floor / 1e6,
             );
         }
     }

@@ -11,29 +11,64 @@ use steplab::analysis::{BuiltinSweep, DEFAULT_TOLERANCE, Grid, Interval};
 use steplab::method::Method;
 
 const RESOLUTION: usize = 2000;
-const RUNS: usize = 5;
+const RUNS: usize = 9;
 
-/// Median points per second of up to `RUNS` sweeps of the grid (fewer for a
-/// method whose sweep takes more than a second: the median of those run).
+/// Seconds of one counting sweep of the grid.
+fn sweep_seconds(method: &Method, grid: &Grid) -> f64 {
+    let start = Instant::now();
+    black_box(
+        BuiltinSweep {
+            grid,
+            tol: DEFAULT_TOLERANCE,
+            row_done: &|| {},
+        }
+        .counts(black_box(method)),
+    );
+    start.elapsed().as_secs_f64()
+}
+
+/// Seconds of one yardstick sweep of the grid.
+fn yardstick_seconds(grid: &Grid) -> f64 {
+    let start = Instant::now();
+    black_box(yardstick_symplectic_euler(
+        black_box(grid),
+        DEFAULT_TOLERANCE,
+    ));
+    start.elapsed().as_secs_f64()
+}
+
+fn median(mut xs: Vec<f64>) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    xs[xs.len() / 2]
+}
+
+/// The method's points per second (median of up to `RUNS` sweeps, fewer for
+/// a method whose sweep takes more than a second) and its fraction of the
+/// yardstick: the median over the same runs of yardstick time ÷ method time,
+/// each method sweep run right after a yardstick sweep, so that both see the
+/// same load on this shared machine.
+fn paired_rate(method: &Method, grid: &Grid) -> (f64, f64) {
+    let mut pairs: Vec<(f64, f64)> = Vec::new();
+    let mut total = 0.0;
+    while pairs.len() < RUNS && total < 3.0 {
+        let pair = (yardstick_seconds(grid), sweep_seconds(method, grid));
+        total += pair.1;
+        pairs.push(pair);
+    }
+    let points = (grid.resolution * grid.resolution) as f64;
+    (
+        points / median(pairs.iter().map(|p| p.1).collect()),
+        median(pairs.iter().map(|p| p.0 / p.1).collect()),
+    )
+}
+
+/// Median points per second of up to `RUNS` sweeps (on all threads).
 fn rate(method: &Method, grid: &Grid) -> f64 {
     let mut secs: Vec<f64> = Vec::new();
-    let mut total = 0.0;
-    while secs.len() < RUNS && total < 3.0 {
-        let start = Instant::now();
-        black_box(
-            BuiltinSweep {
-                grid,
-                tol: DEFAULT_TOLERANCE,
-                row_done: &|| {},
-            }
-            .counts(black_box(method)),
-        );
-        let t = start.elapsed().as_secs_f64();
-        secs.push(t);
-        total += t;
+    while secs.len() < RUNS && secs.iter().sum::<f64>() < 3.0 {
+        secs.push(sweep_seconds(method, grid));
     }
-    secs.sort_by(f64::total_cmp);
-    (grid.resolution * grid.resolution) as f64 / secs[secs.len() / 2]
+    (grid.resolution * grid.resolution) as f64 / median(secs)
 }
 
 /// YARDSTICK, not used by the product: the closed-form classification of
@@ -116,24 +151,11 @@ impl steplab::simd::LaneKernel for YardstickRow {
     }
 }
 
-/// Median points per second of the yardstick.
+/// Median points per second of the yardstick, and its counts.
 fn yardstick_rate(grid: &Grid) -> (f64, [u64; 3]) {
-    let mut counts = [0; 3];
-    let mut secs: Vec<f64> = (0..RUNS)
-        .map(|_| {
-            let start = Instant::now();
-            counts = black_box(yardstick_symplectic_euler(
-                black_box(grid),
-                DEFAULT_TOLERANCE,
-            ));
-            start.elapsed().as_secs_f64()
-        })
-        .collect();
-    secs.sort_by(f64::total_cmp);
-    (
-        (grid.resolution * grid.resolution) as f64 / secs[RUNS / 2],
-        counts,
-    )
+    let counts = yardstick_symplectic_euler(grid, DEFAULT_TOLERANCE);
+    let secs = median((0..RUNS).map(|_| yardstick_seconds(grid)).collect());
+    ((grid.resolution * grid.resolution) as f64 / secs, counts)
 }
 
 fn main() {
@@ -148,7 +170,7 @@ fn main() {
         .unwrap();
     let threads = rayon::current_num_threads();
     println!(
-        "grid {RESOLUTION}×{RESOLUTION}, median of up to {RUNS} runs, million points per second; lane kernels: {}",
+        "grid {RESOLUTION}×{RESOLUTION}, median of up to {RUNS} runs, million points per second; of yardstick: median of the runs' time ratios, each run right after a yardstick run (one thread); lane kernels: {}",
         steplab::simd::isa().name()
     );
     let (reference, counts) = single.install(|| yardstick_rate(&grid));
@@ -187,14 +209,14 @@ fn main() {
             .collect()
     };
     for method in methods {
-        let one = single.install(|| rate(&method, &grid));
+        let (one, fraction) = single.install(|| paired_rate(&method, &grid));
         let all = rate(&method, &grid);
         println!(
             "{:<30} {:>12.1} {:>12.1} {:>14.3}",
             method.name(),
             one / 1e6,
             all / 1e6,
-            one / reference
+            fraction
         );
     }
 }

@@ -36,7 +36,8 @@ pub use multistep::{Bdf2, Stormer};
 pub use newmark::{NAMED_MEMBERS as NEWMARK_MEMBERS, Newmark};
 pub use newton::{MAX_NEWTON_ITERATIONS, NEWTON_RELATIVE_TOLERANCE};
 pub use runge_kutta::{
-    BS3, DOPRI5, Embedded, ExplicitRk, FORWARD_EULER, RK3, RK4, Structure, Tableau,
+    BS3, Bs3Tableau, Builtin, BuiltinTableau, DOPRI5, Dopri5Tableau, Embedded, ExplicitRk,
+    FORWARD_EULER, ForwardEulerTableau, RK3, RK4, Rk3Tableau, Rk4Tableau, Structure, Tableau,
 };
 pub use splitting::Splitting;
 pub use symplectic::{Leapfrog, SymplecticEuler};
@@ -322,7 +323,7 @@ macro_rules! with_method {
     ($method:expr, $m:ident => $body:expr) => {
         match $method {
             Method::ForwardEuler => {
-                let $m = &FORWARD_EULER;
+                let $m = &Builtin::<ForwardEulerTableau, 1>::new();
                 $body
             }
             Method::BackwardEuler => {
@@ -334,11 +335,11 @@ macro_rules! with_method {
                 $body
             }
             Method::Rk3 => {
-                let $m = &RK3;
+                let $m = &Builtin::<Rk3Tableau, 3>::new();
                 $body
             }
             Method::Rk4 => {
-                let $m = &RK4;
+                let $m = &Builtin::<Rk4Tableau, 4>::new();
                 $body
             }
             Method::SymplecticEuler => {
@@ -365,11 +366,11 @@ macro_rules! with_method {
                 $body
             }
             Method::Dopri5 => {
-                let $m = &DOPRI5;
+                let $m = &Builtin::<Dopri5Tableau, 7>::new();
                 $body
             }
             Method::Bs3 => {
-                let $m = &BS3;
+                let $m = &Builtin::<Bs3Tableau, 4>::new();
                 $body
             }
             Method::Tableau(t) => {

@@ -283,6 +283,93 @@ impl<const S: usize> Integrator for ExplicitRk<S> {
     }
 }
 
+/// A built-in explicit tableau named by a type ([`Builtin`]): its
+/// coefficients are the constant [`BuiltinTableau::TABLEAU`].
+pub trait BuiltinTableau<const S: usize>: Sync {
+    /// The tableau.
+    const TABLEAU: ExplicitRk<S>;
+}
+
+/// A built-in explicit Runge–Kutta method whose tableau is part of its type
+/// ([`BuiltinTableau`]), not data behind a reference: wherever its step is
+/// compiled — a sweep's row, a chunk of particles, behind rayon's and the
+/// instruction-set dispatch's function boundaries — the coefficients are
+/// constants, so zero entries vanish and no coefficient is loaded or tested.
+/// Through `&ExplicitRk` they were loaded and compared with zero on every
+/// stage of every step. It steps exactly as its [`ExplicitRk`] does.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Builtin<T, const S: usize>(std::marker::PhantomData<T>);
+
+impl<T, const S: usize> Builtin<T, S> {
+    /// The method.
+    pub const fn new() -> Self {
+        Builtin(std::marker::PhantomData)
+    }
+}
+
+impl<T: BuiltinTableau<S>, const S: usize> Integrator for Builtin<T, S> {
+    fn info(&self) -> MethodInfo {
+        T::TABLEAU.info()
+    }
+
+    #[inline(always)]
+    fn step<V: Vector, F: Force<V>>(
+        &self,
+        force: &F,
+        state: &mut State<V>,
+        dt: f64,
+    ) -> Result<(), StepError> {
+        T::TABLEAU.advance_estimating::<false, V, F>(force, state, dt, &mut None)
+    }
+
+    fn embedded_order(&self) -> Option<u32> {
+        T::TABLEAU.embedded_order()
+    }
+
+    #[inline(always)]
+    fn step_with_error<V: Vector, F: Force<V>>(
+        &self,
+        force: &F,
+        state: &mut State<V>,
+        dt: f64,
+    ) -> Result<Option<(V, V)>, StepError> {
+        T::TABLEAU.step_with_error(force, state, dt)
+    }
+}
+
+/// Declares the type of a built-in tableau.
+macro_rules! builtin_tableau {
+    ($(#[$doc:meta])* $name:ident, $stages:literal, $tableau:expr) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, Default)]
+        pub struct $name;
+        impl BuiltinTableau<$stages> for $name {
+            const TABLEAU: ExplicitRk<$stages> = $tableau;
+        }
+    };
+}
+
+builtin_tableau!(
+    /// [`FORWARD_EULER`] as a type.
+    ForwardEulerTableau, 1, FORWARD_EULER
+);
+builtin_tableau!(
+    /// [`RK3`] as a type.
+    Rk3Tableau, 3, RK3
+);
+builtin_tableau!(
+    /// [`RK4`] as a type.
+    Rk4Tableau, 4, RK4
+);
+builtin_tableau!(
+    /// [`DOPRI5`] as a type.
+    Dopri5Tableau, 7, DOPRI5
+);
+builtin_tableau!(
+    /// [`BS3`] as a type.
+    Bs3Tableau, 4, BS3
+);
+
 /// `(x + Δt·Σ_j a_j·kx_j, v + Δt·Σ_j a_j·kv_j)` over the given coefficients of a stage's row.
 #[inline(always)]
 fn stage_point<V: Vector>(state: &State<V>, row: &[f64], kx: &[V], kv: &[V], dt: f64) -> (V, V) {
