@@ -157,14 +157,16 @@ pub struct LaneSprings<const L: usize> {
 }
 
 impl<const L: usize> Force<VecN<L>> for LaneSprings<L> {
-    #[inline]
+    // Always inlined: the sweeps' lane kernels are compiled for the
+    // caller's instruction set only if their force is inlined into them.
+    #[inline(always)]
     fn accel(&self, x: &VecN<L>, v: &VecN<L>, _t: f64) -> VecN<L> {
         // The same expression as `LinearForce` with a₀ = 0, so lanes match scalars bitwise.
         VecN(std::array::from_fn(|l| {
             0.0 - self.k[l] * x.0[l] - self.d[l] * v.0[l]
         }))
     }
-    #[inline]
+    #[inline(always)]
     fn solve_linearised(
         &self,
         _x: &VecN<L>,
@@ -186,9 +188,11 @@ impl<const L: usize> Force<VecN<L>> for LaneSprings<L> {
             Mat::from_fn(L, L, |i, j| if i == j { -self.d[i] } else { 0.0 }),
         ))
     }
+    #[inline(always)]
     fn is_linear(&self) -> bool {
         true
     }
+    #[inline(always)]
     fn is_velocity_free(&self) -> bool {
         self.d.iter().all(|d| *d == 0.0)
     }
