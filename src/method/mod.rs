@@ -36,8 +36,8 @@ pub use multistep::{Bdf2, Stormer};
 pub use newmark::{NAMED_MEMBERS as NEWMARK_MEMBERS, Newmark};
 pub use newton::{MAX_NEWTON_ITERATIONS, NEWTON_RELATIVE_TOLERANCE};
 pub use runge_kutta::{
-    BS3, Bs3Tableau, Builtin, BuiltinTableau, DOPRI5, Dopri5Tableau, Embedded, ExplicitRk,
-    FORWARD_EULER, ForwardEulerTableau, RK3, RK4, Rk3Tableau, Rk4Tableau, Structure, Tableau,
+    BS3, Bs3Tableau, Builtin, BuiltinTableau, DOPRI5, Embedded, ExplicitRk, FORWARD_EULER,
+    ForwardEulerTableau, RK3, RK4, Rk3Tableau, Rk4Tableau, Structure, Tableau,
 };
 pub use splitting::Splitting;
 pub use symplectic::{Leapfrog, SymplecticEuler};
@@ -366,7 +366,10 @@ macro_rules! with_method {
                 $body
             }
             Method::Dopri5 => {
-                let $m = &Builtin::<Dopri5Tableau, 7>::new();
+                // Through a reference, not `Builtin`: with its 7×7 table as
+                // constants the compiler mixed scalar and vector code and the
+                // sweep ran 1.6× slower (A/B, 4000² points).
+                let $m = &DOPRI5;
                 $body
             }
             Method::Bs3 => {

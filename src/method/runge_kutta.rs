@@ -307,6 +307,13 @@ impl<T, const S: usize> Builtin<T, S> {
     }
 }
 
+impl<T: BuiltinTableau<S>, const S: usize> Builtin<T, S> {
+    /// The tableau in static memory: used by value, the constant was copied
+    /// to the stack on every step (dopri5's 7×7 table made its sweep 1.5×
+    /// slower).
+    const TABLEAU: &'static ExplicitRk<S> = &T::TABLEAU;
+}
+
 impl<T: BuiltinTableau<S>, const S: usize> Integrator for Builtin<T, S> {
     fn info(&self) -> MethodInfo {
         T::TABLEAU.info()
@@ -319,7 +326,7 @@ impl<T: BuiltinTableau<S>, const S: usize> Integrator for Builtin<T, S> {
         state: &mut State<V>,
         dt: f64,
     ) -> Result<(), StepError> {
-        T::TABLEAU.advance_estimating::<false, V, F>(force, state, dt, &mut None)
+        Self::TABLEAU.advance_estimating::<false, V, F>(force, state, dt, &mut None)
     }
 
     fn embedded_order(&self) -> Option<u32> {
@@ -333,7 +340,7 @@ impl<T: BuiltinTableau<S>, const S: usize> Integrator for Builtin<T, S> {
         state: &mut State<V>,
         dt: f64,
     ) -> Result<Option<(V, V)>, StepError> {
-        T::TABLEAU.step_with_error(force, state, dt)
+        Self::TABLEAU.step_with_error(force, state, dt)
     }
 }
 
@@ -360,10 +367,6 @@ builtin_tableau!(
 builtin_tableau!(
     /// [`RK4`] as a type.
     Rk4Tableau, 4, RK4
-);
-builtin_tableau!(
-    /// [`DOPRI5`] as a type.
-    Dopri5Tableau, 7, DOPRI5
 );
 builtin_tableau!(
     /// [`BS3`] as a type.
