@@ -255,17 +255,11 @@ struct LaneCounts<'a, M: ?Sized, const L: usize> {
 impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
     for LaneCounts<'_, M, L>
 {
+    /// Every lane is counted, the padding past the end of the row too
+    /// ([`CountRow::count`] takes it off once per row): no mask per chunk.
     #[inline(always)]
-    fn chunk(&mut self, start: usize, omega: &[f64; L], g: Option<&[[VecN<L>; S]; S]>) {
-        let CountRow {
-            method,
-            columns,
-            delta,
-            tol,
-            ..
-        } = *self.row;
-        // Lanes past the end of the row repeat its last column: not counted.
-        let inside: [f64; L] = std::array::from_fn(|l| if start + l < columns { 1.0 } else { 0.0 });
+    fn chunk(&mut self, _start: usize, omega: &[f64; L], g: Option<&[[VecN<L>; S]; S]>) {
+        let tol = self.row.tol;
         if let (2, Some(g)) = (S, g) {
             // 1.0 or 0.0 per lane: vector selects and adds, nothing leaves
             // the vector registers.
@@ -275,9 +269,9 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
             for l in 0..L {
                 let m = [[g[0][0].0[l], g[0][1].0[l]], [g[1][0].0[l], g[1][1].0[l]]];
                 let d = Decision2::new(&m, tol);
-                lane_unstable[l] = if d.stable { 0.0 } else { inside[l] };
+                lane_unstable[l] = if d.stable { 0.0 } else { 1.0 };
                 lane_monotone[l] = if d.stable & d.real_non_negative {
-                    inside[l]
+                    1.0
                 } else {
                     0.0
                 };
@@ -302,9 +296,9 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
                 let m: [[f64; 3]; 3] =
                     std::array::from_fn(|i| std::array::from_fn(|j| g[i][j].0[l]));
                 let d = Decision3::new(&m, tol);
-                lane_unstable[l] = if d.stable { 0.0 } else { inside[l] };
+                lane_unstable[l] = if d.stable { 0.0 } else { 1.0 };
                 lane_monotone[l] = if d.stable & d.real_non_negative {
-                    inside[l]
+                    1.0
                 } else {
                     0.0
                 };
@@ -318,16 +312,10 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
                 return;
             }
         }
-        // Point by point: overflowed squares, undecided 3×3 polynomials,
-        // larger states, failed steps, Ω = 0.
+        let (unstable, monotone) = self.row.point_by_point(omega);
         for l in 0..L {
-            let class = match g {
-                Some(g) => class_of_matrix(&lane_matrix(g, l), omega[l], tol),
-                None => class_at(method, omega[l], delta, tol),
-            };
-            let (unstable, monotone) = indicators(class);
-            self.unstable[l] += inside[l] * unstable;
-            self.monotone[l] += inside[l] * monotone;
+            self.unstable[l] += unstable[l];
+            self.monotone[l] += monotone[l];
         }
     }
 }
@@ -352,13 +340,42 @@ impl<M: Integrator + ?Sized> CountRow<'_, M> {
         };
         let columns = (self.omegas, self.columns);
         for_each_chunk::<M, _, S, L>(self.method, columns, self.delta, &mut counts);
-        let unstable = counts.unstable.iter().map(|c| *c as u64).sum::<u64>();
-        let monotone = counts.monotone.iter().map(|c| *c as u64).sum::<u64>();
+        // The lanes past the end of the row repeat its last column, so they
+        // were counted in that column's class: take them off.
+        let padding = (self.columns.div_ceil(L) * L - self.columns) as u64;
+        let (last_unstable, last_monotone) = if padding > 0 {
+            let last = self.omegas[self.columns - 1];
+            indicators(class_at(self.method, last, self.delta, self.tol))
+        } else {
+            (0.0, 0.0)
+        };
+        let unstable =
+            counts.unstable.iter().map(|c| *c as u64).sum::<u64>() - padding * last_unstable as u64;
+        let monotone =
+            counts.monotone.iter().map(|c| *c as u64).sum::<u64>() - padding * last_monotone as u64;
         ClassCounts {
             unstable,
             stable_oscillating: self.columns as u64 - unstable - monotone,
             stable_monotone: monotone,
         }
+    }
+
+    /// The class indicators of a chunk's lanes decided one point at a time,
+    /// as `eig` does: where the lanes' decision does not hold (overflowed
+    /// squares, an undecided 3×3 polynomial, a failed step, Ω = 0). Each
+    /// lane's `G` is recomputed from its Ω (the same bits as the lanes'):
+    /// had the chunk's matrices been passed in, they and the counters would
+    /// have lived on the stack in every chunk, for the few that come here.
+    #[cold]
+    #[inline(never)]
+    fn point_by_point<const L: usize>(&self, omega: &[f64; L]) -> ([f64; L], [f64; L]) {
+        let mut unstable = [0.0; L];
+        let mut monotone = [0.0; L];
+        for l in 0..L {
+            (unstable[l], monotone[l]) =
+                indicators(class_at(self.method, omega[l], self.delta, self.tol));
+        }
+        (unstable, monotone)
     }
 }
 
