@@ -153,14 +153,53 @@ fn column_omegas(grid: &Grid) -> (Vec<f64>, usize) {
 trait ChunkVisitor<const S: usize, const L: usize> {
     /// `start`: the chunk's first column; `omega`: its `L` values of Ω (the
     /// last column repeated past the end of the row); `g`: the `L` matrices,
-    /// `None` where the chunk must go point by point.
-    fn chunk(&mut self, start: usize, omega: &[f64; L], g: Option<&[[VecN<L>; S]; S]>);
+    /// `None` where some lane failed to step or Ω = 0 (the rigid-body root is
+    /// deflated, [`classify_matrix`]). Returns false to have the chunk
+    /// handed to [`ChunkVisitor::point_by_point`] instead.
+    fn chunk(&mut self, start: usize, omega: &[f64; L], g: Option<&[[VecN<L>; S]; S]>) -> bool;
+
+    /// The chunks [`ChunkVisitor::chunk`] declined, one point at a time.
+    fn point_by_point(&mut self, start: usize, omega: &[f64; L]);
+}
+
+/// How a walk obtains the `L` matrices of a chunk: the method's own step on
+/// the basis vectors ([`amplification_lanes`]).
+trait ProbeLanes<const S: usize, const L: usize> {
+    /// `G` at each `(Ω_l, δ)`; `None` where a lane failed to step.
+    fn matrices(&self, omega: &[f64; L], delta: f64) -> Option<[[VecN<L>; S]; S]>;
+}
+
+/// Probes any layout through its slots.
+struct SlotProbe<'a, M: ?Sized, const S: usize> {
+    method: &'a M,
+    slots: [Slot; S],
+}
+
+impl<M: Integrator + ?Sized, const S: usize, const L: usize> ProbeLanes<S, L>
+    for SlotProbe<'_, M, S>
+{
+    #[inline(always)]
+    fn matrices(&self, omega: &[f64; L], delta: f64) -> Option<[[VecN<L>; S]; S]> {
+        amplification_lanes::<M, S, L>(self.method, self.slots, omega, &[delta; L]).ok()
+    }
+}
+
+/// Probes the `(x, v)` layout through its fields ([`amplification_lanes_xv`]).
+struct XvProbe<'a, M: ?Sized>(&'a M);
+
+impl<M: Integrator + ?Sized, const S: usize, const L: usize> ProbeLanes<S, L> for XvProbe<'_, M> {
+    #[inline(always)]
+    fn matrices(&self, omega: &[f64; L], delta: f64) -> Option<[[VecN<L>; S]; S]> {
+        // Used with S = 2 only; the indices just satisfy the type.
+        let g = amplification_lanes_xv::<M, L>(self.0, omega, &[delta; L]).ok()?;
+        Some(std::array::from_fn(|i| {
+            std::array::from_fn(|j| g[i % 2][j % 2])
+        }))
+    }
 }
 
 /// Walks one row (fixed δ) in chunks of `L` columns, stepping the method on
-/// all `L` lanes at once ([`amplification_matrices`]). A chunk goes point by
-/// point (`g = None`) where some lane failed to step, or sits at Ω = 0, where
-/// the rigid-body root is deflated ([`classify_matrix`]).
+/// all `L` lanes at once ([`amplification_lanes`]).
 #[inline(always)]
 fn for_each_chunk<M, V, const S: usize, const L: usize>(
     method: &M,
@@ -175,59 +214,50 @@ fn for_each_chunk<M, V, const S: usize, const L: usize>(
     let slots: [Slot; S] = std::array::from_fn(|i| layout[i].slot);
     let omegas = &omegas[..columns.div_ceil(L) * L];
     if S == 2 && slots[..] == [Slot::X, Slot::V] {
-        walk_chunks_xv(method, omegas, delta, visitor);
+        walk_chunks(&XvProbe(method), omegas, delta, visitor);
     } else {
-        walk_chunks(method, slots, omegas, delta, visitor);
+        walk_chunks(&SlotProbe { method, slots }, omegas, delta, visitor);
     }
 }
 
-/// [`walk_chunks`] for the `(x, v)` layout, through [`amplification_lanes_xv`].
+/// The walk of [`for_each_chunk`]. The chunks the visitor declines go point
+/// by point *outside* the inner loop, so that the inner loop makes no call:
+/// a call in it, however rarely taken, kept the compiler from hoisting the
+/// method's loop-invariant coefficients (Newmark's divisions by β and γ ran
+/// on every step).
 #[inline(always)]
-fn walk_chunks_xv<M, V, const S: usize, const L: usize>(
-    method: &M,
+fn walk_chunks<P, V, const S: usize, const L: usize>(
+    probe: &P,
     omegas: &[f64],
     delta: f64,
     visitor: &mut V,
 ) where
-    M: Integrator + ?Sized,
-    V: ChunkVisitor<S, L>,
-{
-    for (c, omega) in omegas.chunks_exact(L).enumerate() {
-        simd::keep_lanes_in_registers();
-        let omega: &[f64; L] = omega.try_into().expect("chunks of L");
-        let g = if omega.contains(&0.0) {
-            None
-        } else {
-            // S = 2 here; the indices only satisfy the type.
-            amplification_lanes_xv::<M, L>(method, omega, &[delta; L])
-                .ok()
-                .map(|g| std::array::from_fn(|i| std::array::from_fn(|j| g[i % 2][j % 2])))
-        };
-        visitor.chunk(c * L, omega, g.as_ref());
-    }
-}
-
-#[inline(always)]
-fn walk_chunks<M, V, const S: usize, const L: usize>(
-    method: &M,
-    slots: [Slot; S],
-    omegas: &[f64],
-    delta: f64,
-    visitor: &mut V,
-) where
-    M: Integrator + ?Sized,
+    P: ProbeLanes<S, L>,
     V: ChunkVisitor<S, L>,
 {
     // `omegas` is a whole number of chunks (see `column_omegas`).
-    for (c, omega) in omegas.chunks_exact(L).enumerate() {
-        simd::keep_lanes_in_registers();
-        let omega: &[f64; L] = omega.try_into().expect("chunks of L");
-        let g = if omega.contains(&0.0) {
-            None
-        } else {
-            amplification_lanes::<M, S, L>(method, slots, omega, &[delta; L]).ok()
-        };
-        visitor.chunk(c * L, omega, g.as_ref());
+    let chunk_of =
+        |c: usize| -> &[f64; L] { omegas[c * L..(c + 1) * L].try_into().expect("chunks of L") };
+    let chunks = omegas.len() / L;
+    let mut c = 0;
+    while c < chunks {
+        while c < chunks {
+            simd::keep_lanes_in_registers();
+            let omega = chunk_of(c);
+            let g = if omega.contains(&0.0) {
+                None
+            } else {
+                probe.matrices(omega, delta)
+            };
+            if !visitor.chunk(c * L, omega, g.as_ref()) {
+                break;
+            }
+            c += 1;
+        }
+        if c < chunks {
+            visitor.point_by_point(c * L, chunk_of(c));
+            c += 1;
+        }
     }
 }
 
@@ -258,7 +288,7 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
     /// Every lane is counted, the padding past the end of the row too
     /// ([`CountRow::count`] takes it off once per row): no mask per chunk.
     #[inline(always)]
-    fn chunk(&mut self, _start: usize, omega: &[f64; L], g: Option<&[[VecN<L>; S]; S]>) {
+    fn chunk(&mut self, _start: usize, _omega: &[f64; L], g: Option<&[[VecN<L>; S]; S]>) -> bool {
         let tol = self.row.tol;
         if let (2, Some(g)) = (S, g) {
             // 1.0 or 0.0 per lane: vector selects and adds, nothing leaves
@@ -282,7 +312,7 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
                     self.unstable[l] += lane_unstable[l];
                     self.monotone[l] += lane_monotone[l];
                 }
-                return;
+                return true;
             }
         }
         // The same shape as the 2×2 block above, on purpose: folded into one
@@ -309,13 +339,25 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
                     self.unstable[l] += lane_unstable[l];
                     self.monotone[l] += lane_monotone[l];
                 }
-                return;
+                return true;
             }
         }
-        let (unstable, monotone) = self.row.point_by_point(omega);
+        false
+    }
+
+    /// Each lane's `G` recomputed from its Ω (the same bits as the lanes'),
+    /// classified as `eig` does: overflowed squares, an undecided 3×3
+    /// polynomial, a failed step, Ω = 0. Out of line and cold.
+    #[cold]
+    #[inline(never)]
+    fn point_by_point(&mut self, _start: usize, omega: &[f64; L]) {
+        let CountRow {
+            method, delta, tol, ..
+        } = *self.row;
         for l in 0..L {
-            self.unstable[l] += unstable[l];
-            self.monotone[l] += monotone[l];
+            let (unstable, monotone) = indicators(class_at(method, omega[l], delta, tol));
+            self.unstable[l] += unstable;
+            self.monotone[l] += monotone;
         }
     }
 }
@@ -358,24 +400,6 @@ impl<M: Integrator + ?Sized> CountRow<'_, M> {
             stable_oscillating: self.columns as u64 - unstable - monotone,
             stable_monotone: monotone,
         }
-    }
-
-    /// The class indicators of a chunk's lanes decided one point at a time,
-    /// as `eig` does: where the lanes' decision does not hold (overflowed
-    /// squares, an undecided 3×3 polynomial, a failed step, Ω = 0). Each
-    /// lane's `G` is recomputed from its Ω (the same bits as the lanes'):
-    /// had the chunk's matrices been passed in, they and the counters would
-    /// have lived on the stack in every chunk, for the few that come here.
-    #[cold]
-    #[inline(never)]
-    fn point_by_point<const L: usize>(&self, omega: &[f64; L]) -> ([f64; L], [f64; L]) {
-        let mut unstable = [0.0; L];
-        let mut monotone = [0.0; L];
-        for l in 0..L {
-            (unstable[l], monotone[l]) =
-                indicators(class_at(self.method, omega[l], self.delta, self.tol));
-        }
-        (unstable, monotone)
     }
 }
 
@@ -424,14 +448,21 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
     for PointsRow<'_, M>
 {
     #[inline(always)]
-    fn chunk(&mut self, start: usize, omega: &[f64; L], g: Option<&[[VecN<L>; S]; S]>) {
+    fn chunk(&mut self, start: usize, omega: &[f64; L], g: Option<&[[VecN<L>; S]; S]>) -> bool {
+        let Some(g) = g else { return false };
+        let (delta, tol) = (self.delta, self.tol);
+        let end = (start + L).min(self.row.len());
+        for (l, p) in self.row[start..end].iter_mut().enumerate() {
+            *p = point_of(&lane_matrix(g, l), omega[l], delta, tol);
+        }
+        true
+    }
+
+    fn point_by_point(&mut self, start: usize, omega: &[f64; L]) {
         let (method, delta, tol) = (self.method, self.delta, self.tol);
         let end = (start + L).min(self.row.len());
         for (l, p) in self.row[start..end].iter_mut().enumerate() {
-            *p = match g {
-                Some(g) => point_of(&lane_matrix(g, l), omega[l], delta, tol),
-                None => classify_point(method, omega[l], delta, tol),
-            };
+            *p = classify_point(method, omega[l], delta, tol);
         }
     }
 }
