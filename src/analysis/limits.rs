@@ -20,7 +20,7 @@
 use serde::{Serialize, Serializer};
 
 use super::linearise::amplification_matrix;
-use super::spectrum::{Class, classify_matrix};
+use super::spectrum::{Class, class_of_matrix};
 use crate::method::Integrator;
 
 /// Default tolerance on `ρ ≤ 1 + tol` (and on realness and sign of eigenvalues).
@@ -164,7 +164,7 @@ pub fn limit_of(holds: impl Fn(f64, f64) -> bool, options: &LimitOptions) -> Lim
 #[inline]
 pub fn is_stable<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64, tol: f64) -> bool {
     amplification_matrix(method, omega, delta)
-        .is_ok_and(|g| classify_matrix(&g, omega, tol).0 != Class::Unstable)
+        .is_ok_and(|g| class_of_matrix(&g, omega, tol) != Class::Unstable)
 }
 
 /// Every deciding eigenvalue of `G(Ω, δ)` real (`|Im λ| ≤ tol`) and in
@@ -173,7 +173,7 @@ pub fn is_stable<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64, tol
 #[inline]
 pub fn is_monotone<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64, tol: f64) -> bool {
     amplification_matrix(method, omega, delta)
-        .is_ok_and(|g| classify_matrix(&g, omega, tol).0 == Class::StableMonotone)
+        .is_ok_and(|g| class_of_matrix(&g, omega, tol) == Class::StableMonotone)
 }
 
 /// The oscillation limit: largest `Ω` stable on `a = −Kx` (δ = 0).
