@@ -354,8 +354,8 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
         let CountRow {
             method, delta, tol, ..
         } = *self.row;
-        for l in 0..L {
-            let (unstable, monotone) = indicators(class_at(method, omega[l], delta, tol));
+        for (l, &omega) in omega.iter().enumerate() {
+            let (unstable, monotone) = indicators(class_at(method, omega, delta, tol));
             self.unstable[l] += unstable;
             self.monotone[l] += monotone;
         }

@@ -12,7 +12,7 @@ use steplab::scene::{
 };
 
 use crate::common::{root, taylor};
-use crate::support::steplab;
+use crate::support::{assert_bad_input, steplab};
 
 fn m(spec: &str) -> Method {
     spec.parse().unwrap()
@@ -231,15 +231,6 @@ fn a_stiff_damper_holds_each_explicit_pair_at_its_stability_limit() {
     }
 }
 
-fn stderr_of(args: &[&str]) -> (Option<i32>, String, String) {
-    let o = steplab(args);
-    (
-        o.status.code(),
-        String::from_utf8(o.stdout).unwrap(),
-        String::from_utf8(o.stderr).unwrap(),
-    )
-}
-
 #[test]
 fn bad_tolerances_and_impossible_runs_are_refused_with_exit_2() {
     let base = ["simulate", "--scene", "orbit", "-m", "dopri5", "--adaptive"];
@@ -258,11 +249,7 @@ fn bad_tolerances_and_impossible_runs_are_refused_with_exit_2() {
         (&["--steps", "10"][..], "cannot be used with"),
     ] {
         let args: Vec<&str> = base.iter().chain(extra).copied().collect();
-        let (code, out, err) = stderr_of(&args);
-        assert_eq!(code, Some(2), "{args:?}: {err}");
-        assert!(out.is_empty(), "{args:?}");
-        assert!(err.contains(mentions), "{args:?}: {err}");
-        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        assert_bad_input(&args, mentions);
     }
     for (args, mentions) in [
         (
@@ -293,10 +280,7 @@ fn bad_tolerances_and_impossible_runs_are_refused_with_exit_2() {
             "--adaptive",
         ),
     ] {
-        let (code, _, err) = stderr_of(args);
-        assert_eq!(code, Some(2), "{args:?}: {err}");
-        assert!(err.contains(mentions), "{args:?}: {err}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert_bad_input(args, mentions);
     }
 }
 
@@ -503,15 +487,12 @@ fn work_precision_refuses_peers_that_ran_something_else() {
         (vec!["--rtol", "1e-3"], "A:B"),
     ] {
         let args: Vec<&str> = base.iter().copied().chain(extra.iter().copied()).collect();
-        let (code, out, err) = stderr_of(&args);
-        assert_eq!(code, Some(2), "{args:?}: {err}");
-        assert!(out.is_empty(), "{args:?}");
-        assert!(err.contains(mentions), "{args:?}: {err}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert_bad_input(&args, mentions);
     }
-    let (code, _, err) = stderr_of(&["work-precision", "--scene", "orbit", "--adaptive", "rk4"]);
-    assert_eq!(code, Some(2));
-    assert!(err.contains("no embedded error estimate"), "{err}");
+    assert_bad_input(
+        &["work-precision", "--scene", "orbit", "--adaptive", "rk4"],
+        "no embedded error estimate",
+    );
 }
 
 #[test]

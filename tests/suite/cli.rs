@@ -1,7 +1,7 @@
 //! The command line: limits as the theory gives them, `check` exit codes, bad
 //! input (one line on stderr, exit 2, no panic), deterministic output.
 
-use crate::support::{steplab, steplab_stdout_with, temp_file};
+use crate::support::{assert_bad_input, steplab, steplab_stdout_with, temp_file};
 use std::process::Output;
 
 fn stdout(o: &Output) -> String {
@@ -10,32 +10,6 @@ fn stdout(o: &Output) -> String {
 
 fn stderr(o: &Output) -> String {
     String::from_utf8(o.stderr.clone()).unwrap()
-}
-
-/// Bad input: exit 2, exactly one line on stderr that says `error`, nothing on stdout.
-fn assert_bad_input(args: &[&str], mentions: &str) {
-    let o = steplab(args);
-    let err = stderr(&o);
-    assert_eq!(
-        o.status.code(),
-        Some(2),
-        "{args:?}: exit code; stderr: {err}"
-    );
-    assert_eq!(
-        err.trim_end().lines().count(),
-        1,
-        "{args:?}: one line, got {err:?}"
-    );
-    assert!(err.contains("error"), "{args:?}: {err}");
-    assert!(
-        err.contains(mentions),
-        "{args:?}: should mention {mentions:?}: {err}"
-    );
-    assert!(
-        !err.contains("panicked") && !err.contains("RUST_BACKTRACE"),
-        "{args:?}: {err}"
-    );
-    assert!(o.stdout.is_empty(), "{args:?}: nothing on stdout");
 }
 
 /// Each `(file name, spec text, expected words)`: `check` refuses it as bad input.

@@ -12,6 +12,32 @@ pub fn steplab(args: &[&str]) -> Output {
         .expect("run steplab")
 }
 
+/// Bad input: exit 2, exactly one line on stderr that says `error`, nothing on stdout.
+pub fn assert_bad_input(args: &[&str], mentions: &str) {
+    let o = steplab(args);
+    let err = String::from_utf8(o.stderr.clone()).unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "{args:?}: exit code; stderr: {err}"
+    );
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "{args:?}: one line, got {err:?}"
+    );
+    assert!(err.contains("error"), "{args:?}: {err}");
+    assert!(
+        err.contains(mentions),
+        "{args:?}: should mention {mentions:?}: {err}"
+    );
+    assert!(
+        !err.contains("panicked") && !err.contains("RUST_BACKTRACE"),
+        "{args:?}: {err}"
+    );
+    assert!(o.stdout.is_empty(), "{args:?}: nothing on stdout");
+}
+
 /// Runs `steplab` with `args` on `threads` threads with the SIMD kernels
 /// `simd` ("on" or "off"), asserts success and returns standard output.
 pub fn steplab_stdout_with(args: &[&str], threads: &str, simd: &str) -> Vec<u8> {
