@@ -108,6 +108,38 @@ impl<V: Vector> ImplicitStage<'_, V> {
     }
 }
 
+/// The most stages whose per-component systems [`coupled_stages`] solves on the stack.
+const SMALL: usize = 4;
+
+/// Solves `m·y = r` for the leading `s × s` block in place (`r` becomes `y`),
+/// by Gaussian elimination with partial pivoting; a zero pivot leaves
+/// infinities or NaN, which the caller reports as a singular step.
+#[inline]
+fn solve_small(m: &mut [[f64; SMALL]; SMALL], r: &mut [f64; SMALL], s: usize) {
+    for col in 0..s {
+        let pivot = (col..s)
+            .max_by(|&i, &j| m[i][col].abs().total_cmp(&m[j][col].abs()))
+            .unwrap_or(col);
+        m.swap(col, pivot);
+        r.swap(col, pivot);
+        for row in col + 1..s {
+            let factor = m[row][col] / m[col][col];
+            let (upper, lower) = m.split_at_mut(row);
+            for (e, p) in lower[0][col..s].iter_mut().zip(&upper[col][col..s]) {
+                *e -= factor * p;
+            }
+            r[row] -= factor * r[col];
+        }
+    }
+    for row in (0..s).rev() {
+        let mut sum = r[row];
+        for j in row + 1..s {
+            sum -= m[row][j] * r[j];
+        }
+        r[row] = sum / m[row][row];
+    }
+}
+
 /// Solves the coupled stages of a fully implicit Runge–Kutta method on
 /// `q' = (v, a(x, v, t))` by simplified Newton (the force Jacobians taken once,
 /// at `(x, v, t)`; exact in one iteration for a linear force, started from
@@ -138,44 +170,88 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
     // result does not depend on its neighbours, bit for bit.
     let diagonal =
         (0..n).all(|p| (0..n).all(|q| p == q || (jx[(p, q)] == 0.0 && jv[(p, q)] == 0.0)));
-    let block = |p: usize, q: usize| {
-        Mat::<f64>::from_fn(s, s, |i, j| {
-            let identity = if i == j && p == q { 1.0 } else { 0.0 };
-            identity - dt * dt * a2(i, j) * jx[(p, q)] - dt * a[i][j] * jv[(p, q)]
-        })
+    let entry = |p: usize, q: usize, i: usize, j: usize| {
+        let identity = if i == j && p == q { 1.0 } else { 0.0 };
+        identity - dt * dt * a2(i, j) * jx[(p, q)] - dt * a[i][j] * jv[(p, q)]
     };
-    let lus: Vec<_> = if diagonal {
-        (0..n).map(|p| block(p, p).partial_piv_lu()).collect()
+    // Up to SMALL stages with diagonal Jacobians: each component's system on
+    // the stack, by Gaussian elimination (no allocation; faer's LU and its
+    // matrices were two thirds of Gauss–Legendre's time in a sweep).
+    let small = diagonal && s <= SMALL;
+    let lus: Vec<_> = if small {
+        Vec::new()
+    } else if diagonal {
+        (0..n)
+            .map(|p| Mat::<f64>::from_fn(s, s, |i, j| entry(p, p, i, j)).partial_piv_lu())
+            .collect()
     } else {
         let full = Mat::<f64>::from_fn(s * n, s * n, |r, col| {
-            block(r % n, col % n)[(r / n, col / n)]
+            entry(r % n, col % n, r / n, col / n)
         });
         vec![full.partial_piv_lu()]
     };
-    let solve = |rhs: &mut Mat<f64>| {
-        if diagonal {
-            for (p, lu) in lus.iter().enumerate() {
-                let mut part = Mat::<f64>::from_fn(s, 1, |i, _| rhs[(i * n + p, 0)]);
-                lu.solve_in_place(part.as_mut());
+    // Solves the Newton system for `rhs[i][p]` (stage i, component p) in place.
+    let solve = |rhs: &mut [V]| {
+        if small {
+            // `entry(p, p, i, j)`, with A² and the component's Jacobians read once.
+            let mut a2s = [[0.0; SMALL]; SMALL];
+            for (i, row) in a2s.iter_mut().enumerate().take(s) {
+                for (j, e) in row.iter_mut().enumerate().take(s) {
+                    *e = a2(i, j);
+                }
+            }
+            for p in 0..n {
+                let (jxp, jvp) = (jx[(p, p)], jv[(p, p)]);
+                let mut m = [[0.0; SMALL]; SMALL];
+                let mut r = [0.0; SMALL];
                 for i in 0..s {
-                    rhs[(i * n + p, 0)] = part[(i, 0)];
+                    for j in 0..s {
+                        let identity = if i == j { 1.0 } else { 0.0 };
+                        m[i][j] = identity - dt * dt * a2s[i][j] * jxp - dt * a[i][j] * jvp;
+                    }
+                    r[i] = rhs[i].component(p);
+                }
+                solve_small(&mut m, &mut r, s);
+                for (i, ri) in r.iter().enumerate().take(s) {
+                    rhs[i].set_component(p, *ri);
                 }
             }
         } else {
-            lus[0].solve_in_place(rhs.as_mut());
+            let mut column = Mat::<f64>::from_fn(s * n, 1, |r, _| rhs[r / n].component(r % n));
+            if diagonal {
+                for (p, lu) in lus.iter().enumerate() {
+                    let mut part = Mat::<f64>::from_fn(s, 1, |i, _| column[(i * n + p, 0)]);
+                    lu.solve_in_place(part.as_mut());
+                    for i in 0..s {
+                        column[(i * n + p, 0)] = part[(i, 0)];
+                    }
+                }
+            } else {
+                lus[0].solve_in_place(column.as_mut());
+            }
+            for (r, value) in column.col(0).iter().enumerate() {
+                rhs[r / n].set_component(r % n, *value);
+            }
         }
     };
+    // V_i = v + Δt·Σ_j a_ij·K_j, X_i = x + Δt·Σ_j a_ij·V_j (as `plus` sums).
     let stage_values = |k: &[V]| -> (Vec<V>, Vec<V>) {
         let vs: Vec<V> = (0..s)
             .map(|i| {
-                let terms: Vec<(f64, &V)> = (0..s).map(|j| (dt * a[i][j], &k[j])).collect();
-                v.plus(&terms)
+                let mut vi = v.clone();
+                for (j, kj) in k.iter().enumerate() {
+                    vi.axpy(dt * a[i][j], kj);
+                }
+                vi
             })
             .collect();
         let xs: Vec<V> = (0..s)
             .map(|i| {
-                let terms: Vec<(f64, &V)> = (0..s).map(|j| (dt * a[i][j], &vs[j])).collect();
-                x.plus(&terms)
+                let mut xi = x.clone();
+                for (j, vj) in vs.iter().enumerate() {
+                    xi.axpy(dt * a[i][j], vj);
+                }
+                xi
             })
             .collect();
         (xs, vs)
@@ -188,18 +264,17 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
     };
     for _ in 0..MAX_NEWTON_ITERATIONS {
         let (xs, vs) = stage_values(&k);
-        let mut rhs = Mat::<f64>::zeros(s * n, 1);
-        for i in 0..s {
-            let f = force.accel(&xs[i], &vs[i], t + c[i] * dt);
-            for p in 0..n {
-                rhs[(i * n + p, 0)] = k[i].component(p) - f.component(p);
-            }
-        }
+        let mut rhs: Vec<V> = (0..s)
+            .map(|i| {
+                let f = force.accel(&xs[i], &vs[i], t + c[i] * dt);
+                k[i].plus(&[(-1.0, &f)])
+            })
+            .collect();
         solve(&mut rhs);
         let (mut step, mut size) = (0.0_f64, 0.0_f64);
-        for (i, ki) in k.iter_mut().enumerate() {
+        for (ki, du) in k.iter_mut().zip(&rhs) {
             for p in 0..n {
-                let du = rhs[(i * n + p, 0)];
+                let du = du.component(p);
                 let value = ki.component(p) - du;
                 ki.set_component(p, value);
                 step = step.max(du.abs());
