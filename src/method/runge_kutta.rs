@@ -585,6 +585,9 @@ impl Integrator for Tableau {
     }
 }
 
+/// Stages a [`Tableau`] step keeps on the stack (more go to the heap).
+const STACK_STAGES: usize = 8;
+
 impl Tableau {
     /// The step, and with `ESTIMATE` the embedded error estimate from the same
     /// stages, written to `error` (see [`ExplicitRk`]'s for why not returned).
@@ -616,11 +619,22 @@ impl Tableau {
         let fsal =
             structure == Structure::Explicit && is_fsal(&self.a[s - 1], &self.b, self.c[s - 1]);
         let mut x_last = None;
-        let mut kx: Vec<V> = Vec::with_capacity(s);
-        let mut kv: Vec<V> = Vec::with_capacity(s);
+        // The stages on the stack up to STACK_STAGES: two `Vec`s per step were
+        // a fifth of implicit midpoint's sweep (millions of steps, on lanes).
+        let zero = state.x.zeros_like();
+        let (mut kx_stack, mut kv_stack, mut kx_heap, mut kv_heap);
+        let (kx, kv): (&mut [V], &mut [V]) = if s <= STACK_STAGES {
+            kx_stack = std::array::from_fn::<V, STACK_STAGES, _>(|_| zero.clone());
+            kv_stack = std::array::from_fn::<V, STACK_STAGES, _>(|_| zero.clone());
+            (&mut kx_stack[..s], &mut kv_stack[..s])
+        } else {
+            kx_heap = vec![zero.clone(); s];
+            kv_heap = vec![zero.clone(); s];
+            (&mut kx_heap[..], &mut kv_heap[..])
+        };
         let mut cached = state.accel.take();
         for i in 0..s {
-            let (xi, vi) = stage_point(state, &self.a[i][..i], &kx, &kv, dt);
+            let (xi, vi) = stage_point(state, &self.a[i][..i], kx, kv, dt);
             let t = state.t + self.c[i] * dt;
             let h = dt * self.a[i][i];
             let (vi, ki) = if h == 0.0 {
@@ -640,7 +654,7 @@ impl Tableau {
                     s: 1.0,
                     t,
                 };
-                let guess = kv.last().cloned().unwrap_or_else(|| vi.zeros_like());
+                let guess = if i > 0 { kv[i - 1].clone() } else { vi.zeros_like() };
                 let end = stage.solve(force, guess)?;
                 // The unknown itself: a(X_i, V_i) re-evaluated would multiply
                 // the round-off of X_i by the stiffness.
@@ -649,13 +663,13 @@ impl Tableau {
             if fsal && i + 1 == s {
                 x_last = Some(xi);
             }
-            kx.push(vi);
-            kv.push(ki);
+            kx[i] = vi;
+            kv[i] = ki;
         }
-        estimate(&kx, &kv);
+        estimate(kx, kv);
         match x_last {
             Some(x) => state.set(x, kx[s - 1].clone(), Some(kv[s - 1].clone()), dt),
-            None => advance(state, &self.b, &kx, &kv, dt),
+            None => advance(state, &self.b, kx, kv, dt),
         }
         Ok(())
     }
