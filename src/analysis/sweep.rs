@@ -241,6 +241,28 @@ fn walk_chunks<P, V, const S: usize, const L: usize>(
     let chunks = omegas.len() / L;
     let mut c = 0;
     while c < chunks {
+        // Two chunks at a time: their steps are independent chains of
+        // operations that the processor overlaps (a step whose time is
+        // latency — a division, a chain of stages — gains: Newmark, the α
+        // family, implicit midpoint 10–20 % in an A/B; the rest unchanged).
+        while c + 1 < chunks {
+            simd::keep_lanes_in_registers();
+            let (o1, o2) = (chunk_of(c), chunk_of(c + 1));
+            if o1.contains(&0.0) || o2.contains(&0.0) {
+                break;
+            }
+            let g1 = probe.matrices(o1, delta);
+            let g2 = probe.matrices(o2, delta);
+            if !visitor.chunk(c * L, o1, g1.as_ref()) {
+                break;
+            }
+            c += 1;
+            if !visitor.chunk(c * L, o2, g2.as_ref()) {
+                break;
+            }
+            c += 1;
+        }
+        // One at a time: the row's last chunk, Ω = 0, a declined chunk.
         while c < chunks {
             simd::keep_lanes_in_registers();
             let omega = chunk_of(c);
