@@ -185,9 +185,8 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
             .map(|p| Mat::<f64>::from_fn(s, s, |i, j| entry(p, p, i, j)).partial_piv_lu())
             .collect()
     } else {
-        let full = Mat::<f64>::from_fn(s * n, s * n, |r, col| {
-            entry(r % n, col % n, r / n, col / n)
-        });
+        let full =
+            Mat::<f64>::from_fn(s * n, s * n, |r, col| entry(r % n, col % n, r / n, col / n));
         vec![full.partial_piv_lu()]
     };
     // Solves the Newton system for `rhs[i][p]` (stage i, component p) in place.

@@ -654,7 +654,11 @@ impl Tableau {
                     s: 1.0,
                     t,
                 };
-                let guess = if i > 0 { kv[i - 1].clone() } else { vi.zeros_like() };
+                let guess = if i > 0 {
+                    kv[i - 1].clone()
+                } else {
+                    vi.zeros_like()
+                };
                 let end = stage.solve(force, guess)?;
                 // The unknown itself: a(X_i, V_i) re-evaluated would multiply
                 // the round-off of X_i by the stiffness.

@@ -119,12 +119,28 @@ fn eig_and_sweep_agree_on_the_critical_line() {
 /// `(Ω_i, δ_i)` is the critical line δ = 2Ω.
 #[test]
 fn both_sweep_kernels_give_eig_s_class_at_every_point() {
-    let n = 203;
     let grid = Grid {
         omega: Interval { lo: 0.0, hi: 4.0 },
         delta: Interval { lo: 0.0, hi: 8.0 },
-        resolution: n,
+        resolution: 203,
     };
+    // Rows walked two chunks at a time: also rows with no Ω = 0 and an odd
+    // or even number of chunks of 4 and of 8 lanes (37: 10 and 5, 41: 11 and 6).
+    kernels_agree_with_eig(&grid, true);
+    for n in [37, 41] {
+        let grid = Grid {
+            omega: Interval { lo: 0.5, hi: 3.5 },
+            delta: Interval { lo: 0.0, hi: 8.0 },
+            resolution: n,
+        };
+        kernels_agree_with_eig(&grid, false);
+    }
+}
+
+/// Both kernels give `eig`'s class at every point of `grid`; with `every_class`,
+/// each method meets as many classes as the theory puts on the plane.
+fn kernels_agree_with_eig(grid: &Grid, every_class: bool) {
+    let n = grid.resolution;
     // With how many classes each method meets on the grid: the decision is
     // tested across a boundary wherever the theory puts one there (the
     // α family's spurious root is negative: oscillating everywhere it is stable).
@@ -144,7 +160,7 @@ fn both_sweep_kernels_give_eig_s_class_at_every_point() {
     ] {
         let m: Method = spec.parse().unwrap();
         let sweep = BuiltinSweep {
-            grid: &grid,
+            grid,
             tol: 1e-12,
             row_done: &|| {},
         };
@@ -166,11 +182,13 @@ fn both_sweep_kernels_give_eig_s_class_at_every_point() {
             counts,
             "{spec}: the counting kernel disagrees with eig"
         );
-        assert_eq!(
-            counts.iter().filter(|c| **c > 0).count(),
-            classes,
-            "{spec}: {counts:?}"
-        );
+        if every_class {
+            assert_eq!(
+                counts.iter().filter(|c| **c > 0).count(),
+                classes,
+                "{spec}: {counts:?}"
+            );
+        }
     }
 }
 
