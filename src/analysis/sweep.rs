@@ -151,6 +151,10 @@ fn column_omegas(grid: &Grid) -> (Vec<f64>, usize) {
 /// A trait, not a closure: a closure is not inlined into the caller's
 /// instruction set ([`simd`]), the trait's `#[inline(always)]` method is.
 trait ChunkVisitor<const S: usize, const L: usize> {
+    /// Walk two chunks per iteration (see [`walk_chunks`]): worth its
+    /// compile time only where the step is the cost, not the output.
+    const PAIRS: bool;
+
     /// `start`: the chunk's first column; `omega`: its `L` values of Ω (the
     /// last column repeated past the end of the row); `g`: the `L` matrices,
     /// `None` where some lane failed to step or Ω = 0 (the rigid-body root is
@@ -245,7 +249,7 @@ fn walk_chunks<P, V, const S: usize, const L: usize>(
         // operations that the processor overlaps (a step whose time is
         // latency — a division, a chain of stages — gains: Newmark, the α
         // family, implicit midpoint 10–20 % in an A/B; the rest unchanged).
-        while c + 1 < chunks {
+        while V::PAIRS && c + 1 < chunks {
             simd::keep_lanes_in_registers();
             let (o1, o2) = (chunk_of(c), chunk_of(c + 1));
             if o1.contains(&0.0) || o2.contains(&0.0) {
@@ -307,6 +311,8 @@ struct LaneCounts<'a, M: ?Sized, const L: usize> {
 impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
     for LaneCounts<'_, M, L>
 {
+    const PAIRS: bool = true;
+
     /// Every lane is counted, the padding past the end of the row too
     /// ([`CountRow::count`] takes it off once per row): no mask per chunk.
     #[inline(always)]
@@ -469,6 +475,8 @@ struct PointsRow<'a, M: ?Sized> {
 impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
     for PointsRow<'_, M>
 {
+    const PAIRS: bool = false;
+
     #[inline(always)]
     fn chunk(&mut self, start: usize, omega: &[f64; L], g: Option<&[[VecN<L>; S]; S]>) -> bool {
         let Some(g) = g else { return false };
