@@ -225,10 +225,9 @@ fn for_each_chunk<M, V, const S: usize, const L: usize>(
 }
 
 /// The walk of [`for_each_chunk`]. The chunks the visitor declines go point
-/// by point *outside* the inner loop, so that the inner loop makes no call:
-/// a call in it, however rarely taken, kept the compiler from hoisting the
-/// method's loop-invariant coefficients (Newmark's divisions by β and γ ran
-/// on every step).
+/// by point *outside* the inner loop, so that the inner loop makes no call
+/// (across a call, however rarely taken, the compiler must assume that
+/// memory changed; measured 1.0–1.1× in an A/B).
 #[inline(always)]
 fn walk_chunks<P, V, const S: usize, const L: usize>(
     probe: &P,
