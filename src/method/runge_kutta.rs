@@ -316,7 +316,7 @@ impl<T: BuiltinTableau<S>, const S: usize> Builtin<T, S> {
 
 impl<T: BuiltinTableau<S>, const S: usize> Integrator for Builtin<T, S> {
     fn info(&self) -> MethodInfo {
-        T::TABLEAU.info()
+        Self::TABLEAU.info()
     }
 
     #[inline(always)]
@@ -326,11 +326,11 @@ impl<T: BuiltinTableau<S>, const S: usize> Integrator for Builtin<T, S> {
         state: &mut State<V>,
         dt: f64,
     ) -> Result<(), StepError> {
-        Self::TABLEAU.advance_estimating::<false, V, F>(force, state, dt, &mut None)
+        Self::TABLEAU.step(force, state, dt)
     }
 
     fn embedded_order(&self) -> Option<u32> {
-        T::TABLEAU.embedded_order()
+        Self::TABLEAU.embedded_order()
     }
 
     #[inline(always)]
