@@ -5,6 +5,7 @@
 //! depend on.
 
 mod advise;
+mod decision;
 mod eigen;
 mod exact;
 mod invariant;
@@ -14,10 +15,11 @@ mod spectrum;
 mod sweep;
 
 pub use advise::{Advice, Verdict, advise, cost_per_step};
+pub use decision::{DECISION3_ROUND_OFF, DECISION4_ROUND_OFF, Decision2, Decision3, Decision4};
 pub use eigen::{
-    CLUSTER_FACTOR, DECISION3_ROUND_OFF, DOUBLE_ROOT_RELATIVE, Decision2, Decision3, Eig2,
-    characteristic_polynomial, deflated_eigenvalues, deflated_roots, det2, eigenvalues,
-    eigenvalues_2x2, eigenvalues_of, merge_clusters, polynomial_roots, spectral_radius,
+    CLUSTER_FACTOR, DOUBLE_ROOT_RELATIVE, Eig2, characteristic_polynomial, deflated_eigenvalues,
+    deflated_roots, det2, eigenvalues, eigenvalues_2x2, eigenvalues_of, merge_clusters,
+    polynomial_roots, spectral_radius,
 };
 pub use exact::{exact_oscillates, exact_propagator, one_step_map, step_error};
 pub use invariant::{energy_error_bounds, invariant_quadratic};

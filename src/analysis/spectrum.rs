@@ -3,10 +3,8 @@
 use num_complex::Complex64;
 use serde::Serialize;
 
-use super::eigen::{
-    Decision2, Decision3, Eig2, deflated_eigenvalues, deflated_roots, eigenvalues_of,
-    spectral_radius,
-};
+use super::decision::{Decision2, polynomial_decision};
+use super::eigen::{Eig2, deflated_eigenvalues, deflated_roots, eigenvalues_of, spectral_radius};
 use super::linearise::{Amplification, Mat2, amplification_matrix};
 use crate::method::Integrator;
 use crate::model::StepError;
@@ -81,22 +79,13 @@ pub fn class_2x2(g: &Mat2, tol: f64) -> Class {
     }
 }
 
-/// The class of a 3×3 amplification matrix where its characteristic
-/// polynomial decides it beyond round-off ([`Decision3`]); `None` for other
-/// sizes and where it does not (then the eigenvalues decide).
+/// The class of a 3×3 or 4×4 amplification matrix where its characteristic
+/// polynomial decides it beyond round-off ([`Decision3`], [`Decision4`]);
+/// `None` for other sizes and where it does not (then the eigenvalues decide).
 #[inline(always)]
-pub fn class_3x3(g: &Amplification, tol: f64) -> Option<Class> {
-    if g.size() != 3 {
-        return None;
-    }
-    let m = [
-        [g[0][0], g[0][1], g[0][2]],
-        [g[1][0], g[1][1], g[1][2]],
-        [g[2][0], g[2][1], g[2][2]],
-    ];
-    let d = Decision3::new(&m, tol);
-    d.decided
-        .then(|| class_of_decision(d.stable, d.real_non_negative))
+pub fn class_by_polynomial(g: &Amplification, tol: f64) -> Option<Class> {
+    let (stable, real_non_negative, decided) = polynomial_decision(g.size(), |i, j| g[i][j], tol)?;
+    decided.then(|| class_of_decision(stable, real_non_negative))
 }
 
 /// The class from "stable" and "every eigenvalue real and non-negative".
@@ -137,15 +126,16 @@ pub fn classify_matrix(g: &Amplification, omega: f64, tol: f64) -> (Class, f64) 
     classify_matrix_with(g, omega, tol, true)
 }
 
-/// The class of [`classify_matrix`] alone, for counting: a 3×3 `G` that
-/// [`Decision3`] decides needs no eigenvalues at all (they are only for ρ).
+/// The class of [`classify_matrix`] alone, for counting: a 3×3 or 4×4 `G`
+/// that its polynomial decides ([`class_by_polynomial`]) needs no
+/// eigenvalues at all (they are only for ρ).
 #[inline]
 pub fn class_of_matrix(g: &Amplification, omega: f64, tol: f64) -> Class {
     classify_matrix_with(g, omega, tol, false).0
 }
 
 /// [`classify_matrix`], with ρ only when `want_rho` (NaN otherwise, for 3×3
-/// matrices the cubic decides). The class is the same either way.
+/// and 4×4 matrices the polynomial decides). The class is the same either way.
 #[inline]
 fn classify_matrix_with(g: &Amplification, omega: f64, tol: f64, want_rho: bool) -> (Class, f64) {
     if omega == 0.0 {
@@ -167,7 +157,7 @@ fn classify_matrix_with(g: &Amplification, omega: f64, tol: f64, want_rho: bool)
     }
     match g.mat2() {
         Some(m) => classify_2x2(&m, tol),
-        None => match class_3x3(g, tol) {
+        None => match class_by_polynomial(g, tol) {
             Some(class) if !want_rho => (class, f64::NAN),
             Some(class) => (class, spectral_radius(&eigenvalues_of(g))),
             None => {

@@ -11,7 +11,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::eigen::{Decision2, Decision3};
+use super::decision::{Decision2, polynomial_decision};
 use super::linearise::{
     Amplification, MAX_STATE, amplification_lanes, amplification_lanes_xv, amplification_matrix,
     lane_matrix,
@@ -290,7 +290,7 @@ fn walk_chunks<P, V, const S: usize, const L: usize>(
 /// once (no square root, no division, counts in registers), and
 /// [`classify_matrix`] lane by lane where those do not decide.
 #[derive(Clone, Copy)]
-struct CountRow<'a, M: ?Sized> {
+struct CountRow<'a, M: ?Sized, const S: usize> {
     method: &'a M,
     /// Ω per column, padded ([`column_omegas`]).
     omegas: &'a [f64],
@@ -301,19 +301,19 @@ struct CountRow<'a, M: ?Sized> {
 
 /// A row's counts so far, one counter per lane (in `f64`: exact to 2⁵³,
 /// and added with the same vector instructions as the decision).
-struct LaneCounts<'a, M: ?Sized, const L: usize> {
-    row: &'a CountRow<'a, M>,
+struct LaneCounts<'a, M: ?Sized, const S: usize, const L: usize> {
+    row: &'a CountRow<'a, M, S>,
     unstable: [f64; L],
     monotone: [f64; L],
 }
 
 impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
-    for LaneCounts<'_, M, L>
+    for LaneCounts<'_, M, S, L>
 {
     const PAIRS: bool = true;
 
     /// Every lane is counted, the padding past the end of the row too
-    /// ([`CountRow::count`] takes it off once per row): no mask per chunk.
+    /// ([`count_row`] takes it off once per row): no mask per chunk.
     #[inline(always)]
     fn chunk(&mut self, _start: usize, _omega: &[f64; L], g: Option<&[[VecN<L>; S]; S]>) -> bool {
         let tol = self.row.tol;
@@ -345,21 +345,18 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
         // The same shape as the 2×2 block above, on purpose: folded into one
         // block through a shared per-lane helper, symplectic Euler's
         // one-thread rate fell from 320 to 140 M points/s (an inliner cliff).
-        if let (3, Some(g)) = (S, g) {
+        if let (3 | 4, Some(g)) = (S, g) {
             let mut lane_unstable = [0.0; L];
             let mut lane_monotone = [0.0; L];
             let mut decided = true;
             for l in 0..L {
-                let m: [[f64; 3]; 3] =
+                let m: [[f64; S]; S] =
                     std::array::from_fn(|i| std::array::from_fn(|j| g[i][j].0[l]));
-                let d = Decision3::new(&m, tol);
-                lane_unstable[l] = if d.stable { 0.0 } else { 1.0 };
-                lane_monotone[l] = if d.stable & d.real_non_negative {
-                    1.0
-                } else {
-                    0.0
-                };
-                decided &= d.decided;
+                let (stable, real_non_negative, sure) =
+                    polynomial_decision(S, |i, j| m[i][j], tol).expect("S is 3 or 4");
+                lane_unstable[l] = if stable { 0.0 } else { 1.0 };
+                lane_monotone[l] = if stable & real_non_negative { 1.0 } else { 0.0 };
+                decided &= sure;
             }
             if decided {
                 for l in 0..L {
@@ -399,9 +396,9 @@ fn indicators(class: Class) -> (f64, f64) {
     }
 }
 
-impl<M: Integrator + ?Sized> CountRow<'_, M> {
+impl<M: Integrator + ?Sized, const S: usize> CountRow<'_, M, S> {
     #[inline(always)]
-    fn count<const S: usize, const L: usize>(&self) -> ClassCounts {
+    fn count<const L: usize>(&self) -> LaneTotals {
         let mut counts = LaneCounts {
             row: self,
             unstable: [0.0; L],
@@ -409,54 +406,74 @@ impl<M: Integrator + ?Sized> CountRow<'_, M> {
         };
         let columns = (self.omegas, self.columns);
         for_each_chunk::<M, _, S, L>(self.method, columns, self.delta, &mut counts);
-        // The lanes past the end of the row repeat its last column, so they
-        // were counted in that column's class: take them off.
-        let padding = (self.columns.div_ceil(L) * L - self.columns) as u64;
-        let (last_unstable, last_monotone) = if padding > 0 {
-            let last = self.omegas[self.columns - 1];
-            indicators(class_at(self.method, last, self.delta, self.tol))
-        } else {
-            (0.0, 0.0)
-        };
-        let unstable =
-            counts.unstable.iter().map(|c| *c as u64).sum::<u64>() - padding * last_unstable as u64;
-        let monotone =
-            counts.monotone.iter().map(|c| *c as u64).sum::<u64>() - padding * last_monotone as u64;
-        ClassCounts {
-            unstable,
-            stable_oscillating: self.columns as u64 - unstable - monotone,
-            stable_monotone: monotone,
+        LaneTotals {
+            unstable: counts.unstable.iter().map(|c| *c as u64).sum(),
+            monotone: counts.monotone.iter().map(|c| *c as u64).sum(),
+            padding: (self.columns.div_ceil(L) * L - self.columns) as u64,
         }
     }
 }
 
-impl<M: Integrator + ?Sized> LaneKernel for CountRow<'_, M> {
-    type Output = ClassCounts;
+/// What a row's lanes counted: the padding past its end too (see [`count_row`]).
+struct LaneTotals {
+    unstable: u64,
+    monotone: u64,
+    /// Lanes past the end of the row, each a copy of its last column.
+    padding: u64,
+}
+
+/// One kernel per size of state, each dispatched on its own: in one kernel
+/// with a `match` on the size, the 4×4 branch slowed the α family's 3×3
+/// one by 20–30 % (an A/B), though it never ran.
+impl<M: Integrator + ?Sized, const S: usize> LaneKernel for CountRow<'_, M, S> {
+    type Output = LaneTotals;
     #[inline(always)]
-    fn run<const L: usize>(self) -> ClassCounts {
-        match self.method.layout().len() {
-            2 => self.count::<2, L>(),
-            3 => self.count::<3, L>(),
-            _ => self.count_point_by_point(),
-        }
+    fn run<const L: usize>(self) -> LaneTotals {
+        self.count::<L>()
     }
 }
 
-impl<M: Integrator + ?Sized> CountRow<'_, M> {
-    /// 4×4 states: faer's eigenvalues per point dominate, so no lanes (they
-    /// would only cost compile time). Out of line: inlined beside the lane
-    /// kernels it halved symplectic Euler's one-thread rate.
-    #[inline(never)]
-    fn count_point_by_point(&self) -> ClassCounts {
-        let mut counts = ClassCounts::default();
-        for &omega in &self.omegas[..self.columns] {
-            match class_at(self.method, omega, self.delta, self.tol) {
-                Class::Unstable => counts.unstable += 1,
-                Class::StableMonotone => counts.stable_monotone += 1,
-                Class::StableOscillating => counts.stable_oscillating += 1,
-            }
-        }
-        counts
+/// [`CountRow`]'s counts of one row, through the kernel for the method's
+/// size of state. The padding lanes repeat the row's last column, so they
+/// were counted in its class: that class is taken off here, outside the
+/// kernels (inlined into them, this point's fallbacks changed their code:
+/// one 3×3 kernel gained 15 %, another lost 30 %).
+fn count_row<M: Integrator + ?Sized>(
+    method: &M,
+    (omegas, columns): (&[f64], usize),
+    delta: f64,
+    tol: f64,
+) -> ClassCounts {
+    fn lanes<M: Integrator + ?Sized, const S: usize>(row: CountRow<'_, M, S>) -> LaneTotals {
+        simd::dispatch(row)
+    }
+    macro_rules! row {
+        ($s:expr) => {
+            lanes(CountRow::<M, $s> {
+                method,
+                omegas,
+                columns,
+                delta,
+                tol,
+            })
+        };
+    }
+    let totals = match method.layout().len() {
+        2 => row!(2),
+        3 => row!(3),
+        _ => row!(MAX_STATE),
+    };
+    let (last_unstable, last_monotone) = if totals.padding > 0 {
+        indicators(class_at(method, omegas[columns - 1], delta, tol))
+    } else {
+        (0.0, 0.0)
+    };
+    let unstable = totals.unstable - totals.padding * last_unstable as u64;
+    let monotone = totals.monotone - totals.padding * last_monotone as u64;
+    ClassCounts {
+        unstable,
+        stable_oscillating: columns as u64 - unstable - monotone,
+        stable_monotone: monotone,
     }
 }
 
@@ -616,13 +633,7 @@ pub fn sweep_counts_with_progress<M: Integrator + ?Sized>(
     (0..n)
         .into_par_iter()
         .map(|j| {
-            let counts = simd::dispatch(CountRow {
-                method,
-                omegas: &omegas,
-                columns,
-                delta: grid.delta.point(j, n),
-                tol,
-            });
+            let counts = count_row(method, (&omegas, columns), grid.delta.point(j, n), tol);
             row_done();
             counts
         })

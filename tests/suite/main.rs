@@ -8,6 +8,7 @@ mod adaptive;
 mod advise;
 mod cli;
 mod critical_line;
+mod decision;
 mod failure;
 mod families;
 mod files;
