@@ -189,6 +189,18 @@ impl<const L: usize> Force<VecN<L>> for LaneSprings<L> {
         ))
     }
     #[inline(always)]
+    fn diagonal_jacobians(
+        &self,
+        _x: &VecN<L>,
+        _v: &VecN<L>,
+        _t: f64,
+    ) -> Option<(VecN<L>, VecN<L>)> {
+        Some((
+            VecN(std::array::from_fn(|l| -self.k[l])),
+            VecN(std::array::from_fn(|l| -self.d[l])),
+        ))
+    }
+    #[inline(always)]
     fn is_linear(&self) -> bool {
         true
     }
@@ -264,6 +276,16 @@ pub trait Force<V> {
         None
     }
 
+    /// The diagonals of `∂a/∂x` and `∂a/∂v` for a force whose components are
+    /// independent (both Jacobians diagonal): the same numbers as
+    /// [`jacobians`](Self::jacobians)' diagonals, without building matrices
+    /// (a sweep's lanes step millions of times). `None` (the default):
+    /// [`jacobians`](Self::jacobians) is asked instead.
+    fn diagonal_jacobians(&self, x: &V, v: &V, t: f64) -> Option<(V, V)> {
+        let _ = (x, v, t);
+        None
+    }
+
     /// True when `a` is affine in `(x, v)`: one Newton iteration is then exact.
     fn is_linear(&self) -> bool {
         false
@@ -326,6 +348,9 @@ impl Force<f64> for LinearForce {
             Mat::from_fn(1, 1, |_, _| -self.k),
             Mat::from_fn(1, 1, |_, _| -self.d),
         ))
+    }
+    fn diagonal_jacobians(&self, _x: &f64, _v: &f64, _t: f64) -> Option<(f64, f64)> {
+        Some((-self.k, -self.d))
     }
     fn is_linear(&self) -> bool {
         true

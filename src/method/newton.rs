@@ -111,6 +111,29 @@ impl<V: Vector> ImplicitStage<'_, V> {
 /// The most stages whose per-component systems [`coupled_stages`] solves on the stack.
 const SMALL: usize = 4;
 
+/// [`solve_small`] for `s = 2`, the same operations on the same numbers (so
+/// the same bits) without a branch: the row swap of partial pivoting is a
+/// select, so that the loop over a sweep's lanes vectorises (the branching
+/// form was half of Gauss–Legendre 2's time). `max_by` keeps the last of
+/// equal maxima, so the rows swap when `|m₁₀| ≥ |m₀₀|`.
+#[inline(always)]
+fn solve_two(m: [[f64; 2]; 2], r: [f64; 2]) -> [f64; 2] {
+    // NaN aside (the step then fails either way), `total_cmp` on moduli is `≥`.
+    let swap = m[1][0].abs() >= m[0][0].abs();
+    let pick = |a: f64, b: f64| if swap { b } else { a };
+    let (top, bottom) = (
+        [pick(m[0][0], m[1][0]), pick(m[0][1], m[1][1])],
+        [pick(m[1][0], m[0][0]), pick(m[1][1], m[0][1])],
+    );
+    let (r0, r1) = (pick(r[0], r[1]), pick(r[1], r[0]));
+    let factor = bottom[0] / top[0];
+    let m11 = bottom[1] - factor * top[1];
+    let r1 = r1 - factor * r0;
+    let y1 = r1 / m11;
+    let y0 = (r0 - top[1] * y1) / top[0];
+    [y0, y1]
+}
+
 /// Solves `m·y = r` for the leading `s × s` block in place (`r` becomes `y`),
 /// by Gaussian elimination with partial pivoting; a zero pivot leaves
 /// infinities or NaN, which the caller reports as a singular step.
@@ -140,6 +163,47 @@ fn solve_small(m: &mut [[f64; SMALL]; SMALL], r: &mut [f64; SMALL], s: usize) {
     }
 }
 
+/// The force Jacobians a coupled solve needs: diagonal (independent
+/// components, the lanes of a sweep) as two vectors, or dense.
+enum Jacobians<V> {
+    Diagonal(V, V),
+    Dense(faer::Mat<f64>, faer::Mat<f64>),
+}
+
+impl<V: Vector> Jacobians<V> {
+    /// [`Force::diagonal_jacobians`] where the force has them (no
+    /// allocation), else [`Force::jacobians`], kept diagonal where it is.
+    #[inline(always)]
+    fn of<F: Force<V>>(force: &F, x: &V, v: &V, t: f64) -> Result<Self, StepError> {
+        if let Some((jx, jv)) = force.diagonal_jacobians(x, v, t) {
+            return Ok(Jacobians::Diagonal(jx, jv));
+        }
+        let (jx, jv) = force.jacobians(x, v, t).ok_or(StepError::NoJacobian)?;
+        let n = x.dim();
+        let off_diagonal_zero =
+            (0..n).all(|p| (0..n).all(|q| p == q || (jx[(p, q)] == 0.0 && jv[(p, q)] == 0.0)));
+        if !off_diagonal_zero {
+            return Ok(Jacobians::Dense(jx, jv));
+        }
+        let (mut dx, mut dv) = (x.zeros_like(), x.zeros_like());
+        for p in 0..n {
+            dx.set_component(p, jx[(p, p)]);
+            dv.set_component(p, jv[(p, p)]);
+        }
+        Ok(Jacobians::Diagonal(dx, dv))
+    }
+
+    /// `(∂a_p/∂x_q, ∂a_p/∂v_q)`.
+    #[inline(always)]
+    fn at(&self, p: usize, q: usize) -> (f64, f64) {
+        match self {
+            Jacobians::Diagonal(jx, jv) if p == q => (jx.component(p), jv.component(p)),
+            Jacobians::Diagonal(..) => (0.0, 0.0),
+            Jacobians::Dense(jx, jv) => (jx[(p, q)], jv[(p, q)]),
+        }
+    }
+}
+
 /// Solves the coupled stages of a fully implicit Runge–Kutta method on
 /// `q' = (v, a(x, v, t))` by simplified Newton (the force Jacobians taken once,
 /// at `(x, v, t)`; exact in one iteration for a linear force, started from
@@ -147,36 +211,38 @@ fn solve_small(m: &mut [[f64; SMALL]; SMALL], r: &mut [f64; SMALL], s: usize) {
 ///
 /// With `V_i = v + Δt·Σ_j a_ij·K_j` and `X_i = x + Δt·Σ_j a_ij·V_j`, the
 /// unknowns `K_i = a(X_i, V_i, t + c_iΔt)` have the Newton matrix with blocks
-/// `δ_ij·I − Δt²·(A²)_ij·∂a/∂x − Δt·a_ij·∂a/∂v`, one `sn × sn` LU (faer) per step.
-/// Returns the stage velocities `V_i` and accelerations `K_i`.
+/// `δ_ij·I − Δt²·(A²)_ij·∂a/∂x − Δt·a_ij·∂a/∂v`. Diagonal Jacobians give `n`
+/// independent `s × s` systems, one per component (so that a component's
+/// result does not depend on its neighbours, bit for bit): up to [`SMALL`]
+/// stages by Gaussian elimination on the stack, beyond by faer's LU; dense
+/// ones one `sn × sn` LU (faer) per step. Writes the stage velocities `V_i`
+/// to `velocities` and the accelerations `K_i` to `k` (both `s` long).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
 pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
     force: &F,
-    x: &V,
-    v: &V,
-    t: f64,
+    (x, v, t): (&V, &V, f64),
     dt: f64,
     a: &[Vec<f64>],
     c: &[f64],
-) -> Result<(Vec<V>, Vec<V>), StepError> {
+    velocities: &mut [V],
+    k: &mut [V],
+) -> Result<(), StepError> {
     use faer::Mat;
-    use faer::linalg::solvers::Solve;
 
     let s = c.len();
     let n = x.dim();
-    let (jx, jv) = force.jacobians(x, v, t).ok_or(StepError::NoJacobian)?;
+    let jacobians = Jacobians::of(force, x, v, t)?;
+    let diagonal = matches!(jacobians, Jacobians::Diagonal(..));
     let a2 = |i: usize, j: usize| (0..s).map(|k| a[i][k] * a[k][j]).sum::<f64>();
-    // Diagonal Jacobians (independent components, the lanes of a sweep) give
-    // n independent s×s systems: solved one by one, so that a component's
-    // result does not depend on its neighbours, bit for bit.
-    let diagonal =
-        (0..n).all(|p| (0..n).all(|q| p == q || (jx[(p, q)] == 0.0 && jv[(p, q)] == 0.0)));
     let entry = |p: usize, q: usize, i: usize, j: usize| {
         let identity = if i == j && p == q { 1.0 } else { 0.0 };
-        identity - dt * dt * a2(i, j) * jx[(p, q)] - dt * a[i][j] * jv[(p, q)]
+        let (jx, jv) = jacobians.at(p, q);
+        identity - dt * dt * a2(i, j) * jx - dt * a[i][j] * jv
     };
-    // Up to SMALL stages with diagonal Jacobians: each component's system on
-    // the stack, by Gaussian elimination (no allocation; faer's LU and its
-    // matrices were two thirds of Gauss–Legendre's time in a sweep).
+    // Up to SMALL stages with diagonal Jacobians, nothing is allocated (faer's
+    // LU and its matrices were two thirds of Gauss–Legendre's time in a sweep;
+    // the Jacobians as matrices and the stages as `Vec`s most of the rest).
     let small = diagonal && s <= SMALL;
     let lus: Vec<_> = if small {
         Vec::new()
@@ -189,18 +255,115 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
             Mat::<f64>::from_fn(s * n, s * n, |r, col| entry(r % n, col % n, r / n, col / n));
         vec![full.partial_piv_lu()]
     };
-    // Solves the Newton system for `rhs[i][p]` (stage i, component p) in place.
-    let solve = |rhs: &mut [V]| {
-        if small {
+    let mut a2s = [[0.0; SMALL]; SMALL];
+    if small {
+        for (i, row) in a2s.iter_mut().enumerate().take(s) {
+            for (j, e) in row.iter_mut().enumerate().take(s) {
+                *e = a2(i, j);
+            }
+        }
+    }
+    let newton = NewtonSystem {
+        jacobians: &jacobians,
+        a,
+        a2s,
+        dt,
+        lus: (!small).then_some((diagonal, &lus[..])),
+    };
+    // Scratch for the stage positions and the Newton right-hand sides.
+    let zero = x.zeros_like();
+    let (mut xs_stack, mut rhs_stack, mut xs_heap, mut rhs_heap);
+    let (xs, rhs): (&mut [V], &mut [V]) = if s <= SMALL {
+        xs_stack = std::array::from_fn::<V, SMALL, _>(|_| zero.clone());
+        rhs_stack = std::array::from_fn::<V, SMALL, _>(|_| zero.clone());
+        (&mut xs_stack[..s], &mut rhs_stack[..s])
+    } else {
+        xs_heap = vec![zero.clone(); s];
+        rhs_heap = vec![zero.clone(); s];
+        (&mut xs_heap[..], &mut rhs_heap[..])
+    };
+    let linear = force.is_linear();
+    let start = if linear {
+        zero.clone()
+    } else {
+        force.accel(x, v, t)
+    };
+    for ki in k.iter_mut() {
+        *ki = start.clone();
+    }
+    for _ in 0..MAX_NEWTON_ITERATIONS {
+        stage_values((x, v), dt, a, k, xs, velocities);
+        for i in 0..s {
+            let f = force.accel(&xs[i], &velocities[i], t + c[i] * dt);
+            rhs[i] = k[i].plus(&[(-1.0, &f)]);
+        }
+        newton.solve(rhs);
+        let (mut step, mut size) = (0.0_f64, 0.0_f64);
+        for (ki, du) in k.iter_mut().zip(rhs.iter()) {
+            for p in 0..n {
+                let du = du.component(p);
+                let value = ki.component(p) - du;
+                ki.set_component(p, value);
+                step = step.max(du.abs());
+                size = size.max(value.abs());
+            }
+        }
+        if !(step.is_finite() && size.is_finite()) {
+            return Err(StepError::Singular);
+        }
+        if linear || step <= NEWTON_RELATIVE_TOLERANCE * size.max(f64::MIN_POSITIVE) {
+            stage_values((x, v), dt, a, k, xs, velocities);
+            return Ok(());
+        }
+    }
+    Err(StepError::NoConvergence {
+        iterations: MAX_NEWTON_ITERATIONS,
+    })
+}
+
+/// The Newton system of [`coupled_stages`], factored once per step.
+/// Functions, not closures: a closure called from a sweep's target-feature
+/// kernel is compiled for baseline instructions and not inlined (the
+/// closures were 60 % of Gauss–Legendre 2's time).
+struct NewtonSystem<'a, V> {
+    jacobians: &'a Jacobians<V>,
+    a: &'a [Vec<f64>],
+    /// `A²` for up to [`SMALL`] stages.
+    a2s: [[f64; SMALL]; SMALL],
+    dt: f64,
+    /// Beyond the small case: whether diagonal, and faer's LUs (one per
+    /// component, or one for the whole `sn × sn` system).
+    lus: Option<(bool, &'a [faer::linalg::solvers::PartialPivLu<f64>])>,
+}
+
+impl<V: Vector> NewtonSystem<'_, V> {
+    /// Solves the Newton system for `rhs[i][p]` (stage i, component p) in place.
+    #[inline(always)]
+    fn solve(&self, rhs: &mut [V]) {
+        use faer::Mat;
+        use faer::linalg::solvers::Solve;
+
+        let (s, n, dt, a, a2s) = (rhs.len(), rhs[0].dim(), self.dt, self.a, &self.a2s);
+        let Some((diagonal, lus)) = self.lus else {
             // `entry(p, p, i, j)`, with A² and the component's Jacobians read once.
-            let mut a2s = [[0.0; SMALL]; SMALL];
-            for (i, row) in a2s.iter_mut().enumerate().take(s) {
-                for (j, e) in row.iter_mut().enumerate().take(s) {
-                    *e = a2(i, j);
+            if s == 2 {
+                for p in 0..n {
+                    let (jxp, jvp) = self.jacobians.at(p, p);
+                    let m = |i: usize, j: usize| {
+                        let identity = if i == j { 1.0 } else { 0.0 };
+                        identity - dt * dt * a2s[i][j] * jxp - dt * a[i][j] * jvp
+                    };
+                    let [y0, y1] = solve_two(
+                        [[m(0, 0), m(0, 1)], [m(1, 0), m(1, 1)]],
+                        [rhs[0].component(p), rhs[1].component(p)],
+                    );
+                    rhs[0].set_component(p, y0);
+                    rhs[1].set_component(p, y1);
                 }
+                return;
             }
             for p in 0..n {
-                let (jxp, jvp) = (jx[(p, p)], jv[(p, p)]);
+                let (jxp, jvp) = self.jacobians.at(p, p);
                 let mut m = [[0.0; SMALL]; SMALL];
                 let mut r = [0.0; SMALL];
                 for i in 0..s {
@@ -215,80 +378,48 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
                     rhs[i].set_component(p, *ri);
                 }
             }
+            return;
+        };
+        let mut column = Mat::<f64>::from_fn(s * n, 1, |r, _| rhs[r / n].component(r % n));
+        if diagonal {
+            for (p, lu) in lus.iter().enumerate() {
+                let mut part = Mat::<f64>::from_fn(s, 1, |i, _| column[(i * n + p, 0)]);
+                lu.solve_in_place(part.as_mut());
+                for i in 0..s {
+                    column[(i * n + p, 0)] = part[(i, 0)];
+                }
+            }
         } else {
-            let mut column = Mat::<f64>::from_fn(s * n, 1, |r, _| rhs[r / n].component(r % n));
-            if diagonal {
-                for (p, lu) in lus.iter().enumerate() {
-                    let mut part = Mat::<f64>::from_fn(s, 1, |i, _| column[(i * n + p, 0)]);
-                    lu.solve_in_place(part.as_mut());
-                    for i in 0..s {
-                        column[(i * n + p, 0)] = part[(i, 0)];
-                    }
-                }
-            } else {
-                lus[0].solve_in_place(column.as_mut());
-            }
-            for (r, value) in column.col(0).iter().enumerate() {
-                rhs[r / n].set_component(r % n, *value);
-            }
+            lus[0].solve_in_place(column.as_mut());
         }
-    };
-    // V_i = v + Δt·Σ_j a_ij·K_j, X_i = x + Δt·Σ_j a_ij·V_j (as `plus` sums).
-    let stage_values = |k: &[V]| -> (Vec<V>, Vec<V>) {
-        let vs: Vec<V> = (0..s)
-            .map(|i| {
-                let mut vi = v.clone();
-                for (j, kj) in k.iter().enumerate() {
-                    vi.axpy(dt * a[i][j], kj);
-                }
-                vi
-            })
-            .collect();
-        let xs: Vec<V> = (0..s)
-            .map(|i| {
-                let mut xi = x.clone();
-                for (j, vj) in vs.iter().enumerate() {
-                    xi.axpy(dt * a[i][j], vj);
-                }
-                xi
-            })
-            .collect();
-        (xs, vs)
-    };
-    let linear = force.is_linear();
-    let mut k: Vec<V> = if linear {
-        vec![x.zeros_like(); s]
-    } else {
-        vec![force.accel(x, v, t); s]
-    };
-    for _ in 0..MAX_NEWTON_ITERATIONS {
-        let (xs, vs) = stage_values(&k);
-        let mut rhs: Vec<V> = (0..s)
-            .map(|i| {
-                let f = force.accel(&xs[i], &vs[i], t + c[i] * dt);
-                k[i].plus(&[(-1.0, &f)])
-            })
-            .collect();
-        solve(&mut rhs);
-        let (mut step, mut size) = (0.0_f64, 0.0_f64);
-        for (ki, du) in k.iter_mut().zip(&rhs) {
-            for p in 0..n {
-                let du = du.component(p);
-                let value = ki.component(p) - du;
-                ki.set_component(p, value);
-                step = step.max(du.abs());
-                size = size.max(value.abs());
-            }
-        }
-        if !(step.is_finite() && size.is_finite()) {
-            return Err(StepError::Singular);
-        }
-        if linear || step <= NEWTON_RELATIVE_TOLERANCE * size.max(f64::MIN_POSITIVE) {
-            let (_, vs) = stage_values(&k);
-            return Ok((vs, k));
+        for (r, value) in column.col(0).iter().enumerate() {
+            rhs[r / n].set_component(r % n, *value);
         }
     }
-    Err(StepError::NoConvergence {
-        iterations: MAX_NEWTON_ITERATIONS,
-    })
+}
+
+/// `V_i = v + Δt·Σ_j a_ij·K_j`, then `X_i = x + Δt·Σ_j a_ij·V_j`.
+#[inline(always)]
+fn stage_values<V: Vector>(
+    (x, v): (&V, &V),
+    dt: f64,
+    a: &[Vec<f64>],
+    k: &[V],
+    xs: &mut [V],
+    vs: &mut [V],
+) {
+    for (i, vs_i) in vs.iter_mut().enumerate() {
+        let mut vi = v.clone();
+        for (j, kj) in k.iter().enumerate() {
+            vi.axpy(dt * a[i][j], kj);
+        }
+        *vs_i = vi;
+    }
+    for (i, xs_i) in xs.iter_mut().enumerate() {
+        let mut xi = x.clone();
+        for (j, vj) in vs.iter().enumerate() {
+            xi.axpy(dt * a[i][j], vj);
+        }
+        *xs_i = xi;
+    }
 }

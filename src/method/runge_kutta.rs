@@ -606,14 +606,6 @@ impl Tableau {
             }
         };
         let structure = self.structure();
-        if structure == Structure::FullyImplicit {
-            let (kx, kv) =
-                coupled_stages(force, &state.x, &state.v, state.t, dt, &self.a, &self.c)?;
-            state.accel = None;
-            advance(state, &self.b, &kx, &kv, dt);
-            estimate(&kx, &kv);
-            return Ok(());
-        }
         // Reused only when explicit: an implicit stage's force is Newton's
         // solution, not a(x₊, v₊) evaluated.
         let fsal =
@@ -632,6 +624,14 @@ impl Tableau {
             kv_heap = vec![zero.clone(); s];
             (&mut kx_heap[..], &mut kv_heap[..])
         };
+        if structure == Structure::FullyImplicit {
+            let start = (&state.x, &state.v, state.t);
+            coupled_stages(force, start, dt, &self.a, &self.c, kx, kv)?;
+            state.accel = None;
+            advance(state, &self.b, kx, kv, dt);
+            estimate(kx, kv);
+            return Ok(());
+        }
         let mut cached = state.accel.take();
         for i in 0..s {
             let (xi, vi) = stage_point(state, &self.a[i][..i], kx, kv, dt);

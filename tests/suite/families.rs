@@ -6,7 +6,8 @@
 use crate::common::{mat_mul, root, solve_dense};
 use num_complex::Complex64;
 use steplab::analysis::{
-    Limit, LimitOptions, amplification_matrix, limits, rho_infinity, spectral_radius_at, spectrum,
+    Grid, Interval, Limit, LimitOptions, amplification_matrix, limits, rho_infinity,
+    spectral_radius_at, spectrum, sweep, sweep_counts,
 };
 use steplab::method::{Alpha, Integrator, Method};
 use steplab::scene::{BuiltinScene, Oscillator};
@@ -292,6 +293,73 @@ fn gauss_legendre_2_is_the_4_4_pade_approximant() {
         let s = spectrum(&m("gauss-legendre-2"), w, 0.0).unwrap();
         let l = Complex64::new(s.eigenvalues[0].re, s.eigenvalues[0].im);
         assert!((l - pade).norm() < 1e-13, "Ω = {w}: {l} vs {pade}");
+    }
+}
+
+/// Three-stage Gauss–Legendre from a file (the coupled solve's general
+/// small path: three stages per component on the stack): its stability
+/// function is the (3,3) Padé approximant of `e^z`, so `G`'s eigenvalues are
+/// `R(z)` at the eigenvalues `z = −δ/2 ± i√(Ω² − δ²/4)` of `A` (Δt = 1) —
+/// undamped and damped, in the sweep's lanes as in `eig`.
+#[test]
+fn gauss_legendre_3_from_a_file_is_the_6_6_pade_approximant() {
+    let r = 15f64.sqrt();
+    let file = crate::support::temp_file(
+        "gauss-legendre-3.toml",
+        &format!(
+            "name = \"gauss-legendre-3\"\norder = 6\n\
+             a = [[{:?}, {:?}, {:?}], [{:?}, {:?}, {:?}], [{:?}, {:?}, {:?}]]\n\
+             b = [\"5/18\", \"4/9\", \"5/18\"]\nc = [{:?}, 0.5, {:?}]\n",
+            5.0 / 36.0,
+            2.0 / 9.0 - r / 15.0,
+            5.0 / 36.0 - r / 30.0,
+            5.0 / 36.0 + r / 24.0,
+            2.0 / 9.0,
+            5.0 / 36.0 - r / 24.0,
+            5.0 / 36.0 + r / 30.0,
+            2.0 / 9.0 + r / 15.0,
+            5.0 / 36.0,
+            0.5 - r / 10.0,
+            0.5 + r / 10.0,
+        ),
+    );
+    let gl3 = m(&format!("rk:{}", file.display()));
+    let pade = |z: Complex64| {
+        let p = |z: Complex64| 1.0 + z / 2.0 + z * z / 10.0 + z * z * z / 120.0;
+        p(z) / p(-z)
+    };
+    for (w, d) in [
+        (0.3, 0.0),
+        (1.0, 0.0),
+        (3.0, 0.0),
+        (30.0, 0.0),
+        (2.0, 1.0),
+        (5.0, 3.0),
+    ] {
+        let s = spectrum(&gl3, w, d).unwrap();
+        let z = Complex64::new(-d / 2.0, (w * w - d * d / 4.0).sqrt());
+        let want = pade(z);
+        // The pair is R(z) and its conjugate R(z̄), in either order.
+        let l = Complex64::new(s.eigenvalues[0].re, s.eigenvalues[0].im);
+        let error = (l - want).norm().min((l - want.conj()).norm());
+        assert!(error < 1e-12, "Ω = {w}, δ = {d}: {l} vs {want}");
+        // The sweep's kernels (points, and counts on 8 lanes) give eig's classes.
+        let grid = Grid {
+            omega: Interval { lo: w, hi: w + 7.0 },
+            delta: Interval { lo: d, hi: d },
+            resolution: 8,
+        };
+        let mut counts = [0u64; 3];
+        for p in sweep(&gl3, &grid, 1e-12) {
+            let class = spectrum(&gl3, p.omega, d).unwrap().class;
+            assert_eq!(p.class, class, "Ω = {}, δ = {d}", p.omega);
+            counts[class as usize] += 1;
+        }
+        let c = sweep_counts(&gl3, &grid, 1e-12);
+        assert_eq!(
+            [c.unstable, c.stable_oscillating, c.stable_monotone],
+            counts
+        );
     }
 }
 
