@@ -463,6 +463,9 @@ impl Tableau {
     }
 
     /// Explicit, diagonally implicit or fully implicit.
+    // Inlined: asked once per step, and a call out of the sweep's kernel
+    // spills its lanes (5 % of implicit midpoint's time as a call).
+    #[inline(always)]
     pub fn structure(&self) -> Structure {
         let s = self.b.len();
         let upper = (0..s).any(|i| (i + 1..s).any(|j| self.a[i][j] != 0.0));
