@@ -422,9 +422,8 @@ struct LaneTotals {
     padding: u64,
 }
 
-/// One kernel per size of state, each dispatched on its own: in one kernel
-/// with a `match` on the size, the 4×4 branch slowed the α family's 3×3
-/// one by 20–30 % (an A/B), though it never ran.
+/// One kernel per size of state, each dispatched on its own, so that a
+/// kernel holds the code of one size only (the 4×4 decision is large).
 impl<M: Integrator + ?Sized, const S: usize> LaneKernel for CountRow<'_, M, S> {
     type Output = LaneTotals;
     #[inline(always)]
@@ -436,8 +435,7 @@ impl<M: Integrator + ?Sized, const S: usize> LaneKernel for CountRow<'_, M, S> {
 /// [`CountRow`]'s counts of one row, through the kernel for the method's
 /// size of state. The padding lanes repeat the row's last column, so they
 /// were counted in its class: that class is taken off here, outside the
-/// kernels (inlined into them, this point's fallbacks changed their code:
-/// one 3×3 kernel gained 15 %, another lost 30 %).
+/// kernels, which then hold no fallback classification but the cold one.
 fn count_row<M: Integrator + ?Sized>(
     method: &M,
     (omegas, columns): (&[f64], usize),
