@@ -442,24 +442,25 @@ fn count_row<M: Integrator + ?Sized>(
     delta: f64,
     tol: f64,
 ) -> ClassCounts {
-    fn lanes<M: Integrator + ?Sized, const S: usize>(row: CountRow<'_, M, S>) -> LaneTotals {
-        simd::dispatch(row)
+    fn lanes<M: Integrator + ?Sized, const S: usize>(
+        method: &M,
+        (omegas, columns): (&[f64], usize),
+        delta: f64,
+        tol: f64,
+    ) -> LaneTotals {
+        simd::dispatch(CountRow::<M, S> {
+            method,
+            omegas,
+            columns,
+            delta,
+            tol,
+        })
     }
-    macro_rules! row {
-        ($s:expr) => {
-            lanes(CountRow::<M, $s> {
-                method,
-                omegas,
-                columns,
-                delta,
-                tol,
-            })
-        };
-    }
+    let row = (omegas, columns);
     let totals = match method.layout().len() {
-        2 => row!(2),
-        3 => row!(3),
-        _ => row!(MAX_STATE),
+        2 => lanes::<M, 2>(method, row, delta, tol),
+        3 => lanes::<M, 3>(method, row, delta, tol),
+        _ => lanes::<M, MAX_STATE>(method, row, delta, tol),
     };
     let (last_unstable, last_monotone) = if totals.padding > 0 {
         indicators(class_at(method, omegas[columns - 1], delta, tol))
