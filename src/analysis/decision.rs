@@ -183,15 +183,15 @@ pub const DECISION4_ROUND_OFF: f64 = 128.0 * f64::EPSILON;
 /// point is within about `k·ε·size` of the exact one (Higham, *Accuracy and
 /// Stability of Numerical Algorithms*, §3.1), however much cancels.
 #[derive(Clone, Copy, Debug)]
-struct Sized {
+struct Bounded {
     value: f64,
     size: f64,
 }
 
-impl Sized {
+impl Bounded {
     #[inline(always)]
     fn exact(x: f64) -> Self {
-        Sized {
+        Bounded {
             value: x,
             size: x.abs(),
         }
@@ -200,7 +200,7 @@ impl Sized {
     /// `k·x` for an exact constant `k`.
     #[inline(always)]
     fn times(self, k: f64) -> Self {
-        Sized {
+        Bounded {
             value: k * self.value,
             size: k.abs() * self.size,
         }
@@ -208,7 +208,7 @@ impl Sized {
 
     #[inline(always)]
     fn abs(self) -> Self {
-        Sized {
+        Bounded {
             value: self.value.abs(),
             size: self.size,
         }
@@ -223,44 +223,44 @@ impl Sized {
     }
 }
 
-impl Add for Sized {
-    type Output = Sized;
+impl Add for Bounded {
+    type Output = Bounded;
     #[inline(always)]
-    fn add(self, o: Sized) -> Sized {
-        Sized {
+    fn add(self, o: Bounded) -> Bounded {
+        Bounded {
             value: self.value + o.value,
             size: self.size + o.size,
         }
     }
 }
 
-impl Sub for Sized {
-    type Output = Sized;
+impl Sub for Bounded {
+    type Output = Bounded;
     #[inline(always)]
-    fn sub(self, o: Sized) -> Sized {
-        Sized {
+    fn sub(self, o: Bounded) -> Bounded {
+        Bounded {
             value: self.value - o.value,
             size: self.size + o.size,
         }
     }
 }
 
-impl Mul for Sized {
-    type Output = Sized;
+impl Mul for Bounded {
+    type Output = Bounded;
     #[inline(always)]
-    fn mul(self, o: Sized) -> Sized {
-        Sized {
+    fn mul(self, o: Bounded) -> Bounded {
+        Bounded {
             value: self.value * o.value,
             size: self.size * o.size,
         }
     }
 }
 
-impl Neg for Sized {
-    type Output = Sized;
+impl Neg for Bounded {
+    type Output = Bounded;
     #[inline(always)]
-    fn neg(self) -> Sized {
-        Sized {
+    fn neg(self) -> Bounded {
+        Bounded {
             value: -self.value,
             size: self.size,
         }
@@ -308,7 +308,7 @@ impl Decision4 {
         // Literal arrays, not `array::map`: in the sweep's target-feature
         // code its closures are not always inlined (18 % of BDF2's time).
         let row = |i: usize| {
-            let e = |j: usize| Sized::exact(m[i][j]);
+            let e = |j: usize| Bounded::exact(m[i][j]);
             [e(0), e(1), e(2), e(3)]
         };
         let g = [row(0), row(1), row(2), row(3)];
@@ -348,7 +348,7 @@ impl Decision4 {
             + principal3(0, 2, 3)
             + principal3(1, 2, 3));
         let d = det;
-        let one = Sized::exact(1.0);
+        let one = Bounded::exact(1.0);
 
         // Stability: Jury on q(z) = p(r·z)/r⁴.
         // Multiplied by 1/rᵏ, not divided by rᵏ: a division per lane costs
@@ -420,7 +420,7 @@ impl Decision4 {
         let complex = disc_decided & (!disc_positive | p_positive | d0_positive);
 
         // Descartes on p(μ − t): coefficients +, −, +, −, + ⟺ every root ≥ −t.
-        let t = Sized::exact(tol);
+        let t = Bounded::exact(tol);
         let (t2, t3) = (t * t, t * t * t);
         let shifted = [
             (-(a - t.times(4.0))).sign(0.0),
