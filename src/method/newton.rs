@@ -163,6 +163,14 @@ fn solve_small(m: &mut [[f64; SMALL]; SMALL], r: &mut [f64; SMALL], s: usize) {
     }
 }
 
+/// Entry `(i, j)` of a Newton matrix block of [`coupled_stages`]:
+/// `δ − Δt²·(A²)_ij·∂a/∂x − Δt·a_ij·∂a/∂v`, `δ` one on the diagonal.
+#[inline(always)]
+fn newton_entry(diagonal: bool, a2: f64, a: f64, dt: f64, (jx, jv): (f64, f64)) -> f64 {
+    let identity = if diagonal { 1.0 } else { 0.0 };
+    identity - dt * dt * a2 * jx - dt * a * jv
+}
+
 /// The force Jacobians a coupled solve needs: diagonal (independent
 /// components, the lanes of a sweep) as two vectors, or dense.
 enum Jacobians<V> {
@@ -217,7 +225,6 @@ impl<V: Vector> Jacobians<V> {
 /// stages by Gaussian elimination on the stack, beyond by faer's LU; dense
 /// ones one `sn × sn` LU (faer) per step. Writes the stage velocities `V_i`
 /// to `velocities` and the accelerations `K_i` to `k` (both `s` long).
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
     force: &F,
@@ -236,9 +243,7 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
     let diagonal = matches!(jacobians, Jacobians::Diagonal(..));
     let a2 = |i: usize, j: usize| (0..s).map(|k| a[i][k] * a[k][j]).sum::<f64>();
     let entry = |p: usize, q: usize, i: usize, j: usize| {
-        let identity = if i == j && p == q { 1.0 } else { 0.0 };
-        let (jx, jv) = jacobians.at(p, q);
-        identity - dt * dt * a2(i, j) * jx - dt * a[i][j] * jv
+        newton_entry(i == j && p == q, a2(i, j), a[i][j], dt, jacobians.at(p, q))
     };
     // Up to SMALL stages with diagonal Jacobians, nothing is allocated (faer's
     // LU and its matrices were two thirds of Gauss–Legendre's time in a sweep;
@@ -350,8 +355,7 @@ impl<V: Vector> NewtonSystem<'_, V> {
                 for p in 0..n {
                     let (jxp, jvp) = self.jacobians.at(p, p);
                     let m = |i: usize, j: usize| {
-                        let identity = if i == j { 1.0 } else { 0.0 };
-                        identity - dt * dt * a2s[i][j] * jxp - dt * a[i][j] * jvp
+                        newton_entry(i == j, a2s[i][j], a[i][j], dt, (jxp, jvp))
                     };
                     let [y0, y1] = solve_two(
                         [[m(0, 0), m(0, 1)], [m(1, 0), m(1, 1)]],
@@ -368,8 +372,7 @@ impl<V: Vector> NewtonSystem<'_, V> {
                 let mut r = [0.0; SMALL];
                 for i in 0..s {
                     for j in 0..s {
-                        let identity = if i == j { 1.0 } else { 0.0 };
-                        m[i][j] = identity - dt * dt * a2s[i][j] * jxp - dt * a[i][j] * jvp;
+                        m[i][j] = newton_entry(i == j, a2s[i][j], a[i][j], dt, (jxp, jvp));
                     }
                     r[i] = rhs[i].component(p);
                 }
