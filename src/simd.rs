@@ -3,8 +3,13 @@
 //! The build targets baseline x86-64 (no `-C target-cpu=native`: a binary must
 //! run on any x86-64), so the kernels are compiled three times — baseline,
 //! AVX2 and AVX-512 — and the widest one the CPU has is picked once, at run
-//! time. The kernels are generic over their lane count `L`; the wider
-//! instruction sets get more lanes (4 on baseline and AVX2, 8 on AVX-512).
+//! time. The kernels are generic over their lane count `L` and all run with
+//! [`LANES`] = 8: one AVX-512 register, two AVX2 or four SSE2 registers per
+//! lane vector. Fewer lanes on the narrower sets looked natural and was
+//! measured to be wrong: with 4 lanes LLVM compiled the AVX2 and baseline
+//! kernels to scalar code (`vmulsd`, 71 % of rk4's samples), and 8 lanes
+//! made them 1.5–3.5× faster (rk4 on AVX2 64 → 218 M points/s, baseline
+//! 0.29 → 0.13 s for 4000²); 16 lanes on AVX2 spill (rk4 1.6× slower).
 //!
 //! Results do not depend on the choice: lanes never mix, every operation is
 //! an IEEE-754 add, multiply, divide or square root (correctly rounded on
@@ -67,6 +72,9 @@ fn detect() -> Isa {
     Isa::Baseline
 }
 
+/// The lane count every kernel runs with, on every instruction set (see the module's notes).
+pub const LANES: usize = 8;
+
 /// A computation written once for any lane count, run by [`dispatch`].
 pub trait LaneKernel {
     /// What it returns.
@@ -87,20 +95,20 @@ pub fn dispatch<K: LaneKernel>(kernel: K) -> K::Output {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: as above.
         Isa::Avx2 => unsafe { run_avx2(kernel) },
-        _ => kernel.run::<4>(),
+        _ => kernel.run::<LANES>(),
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2")]
 fn run_avx512<K: LaneKernel>(kernel: K) -> K::Output {
-    kernel.run::<8>()
+    kernel.run::<LANES>()
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn run_avx2<K: LaneKernel>(kernel: K) -> K::Output {
-    kernel.run::<4>()
+    kernel.run::<LANES>()
 }
 
 /// Put at the top of a loop whose body already works on `L` lanes: an empty

@@ -125,7 +125,7 @@ fn both_sweep_kernels_give_eig_s_class_at_every_point() {
         resolution: 203,
     };
     // Rows walked two chunks at a time: also rows with no Ω = 0 and an odd
-    // or even number of chunks of 4 and of 8 lanes (37: 10 and 5, 41: 11 and 6).
+    // or even number of chunks of 8 lanes (37: 5, 41: 6), each with a remainder.
     kernels_agree_with_eig(&grid, true);
     for n in [37, 41] {
         let grid = Grid {

@@ -350,7 +350,7 @@ fn closed_form_eigenvalues_match_faer() {
 #[test]
 fn sweeps_in_lanes_equal_point_by_point_analysis() {
     use steplab::analysis::{BuiltinSweep, Grid, Interval, classify_point, sweep};
-    // 9 points per row: two full lanes of four and a remainder of one.
+    // 9 points per row: one full chunk of eight lanes and a remainder of one.
     let grid = Grid {
         omega: Interval { lo: 0.0, hi: 3.5 },
         delta: Interval { lo: 0.0, hi: 3.0 },
