@@ -111,27 +111,40 @@ impl<V: Vector> ImplicitStage<'_, V> {
 /// The most stages whose per-component systems [`coupled_stages`] solves on the stack.
 const SMALL: usize = 4;
 
-/// [`solve_small`] for `s = 2`, the same operations on the same numbers (so
-/// the same bits) without a branch: the row swap of partial pivoting is a
-/// select, so that the loop over a sweep's lanes vectorises (the branching
-/// form was half of Gauss–Legendre 2's time). `max_by` keeps the last of
-/// equal maxima, so the rows swap when `|m₁₀| ≥ |m₀₀|`.
+/// [`solve_small`] for `s = 2` on `L` independent systems at once (lane
+/// `l`: `m[·][·][l]·y[l] = r[l]`), the same operations on the same numbers
+/// as the general elimination, so the same bits. Branch-free: the row swap
+/// of partial pivoting is a select (`max_by` keeps the last of equal
+/// maxima, so the rows swap when `|m₁₀| ≥ |m₀₀|`), and each operation is a
+/// loop over the lanes of its own, which the compiler turns into vector
+/// instructions: written as one loop over components with the elimination
+/// in its body, it stayed scalar (a third of Gauss–Legendre 2's time).
 #[inline(always)]
-fn solve_two(m: [[f64; 2]; 2], r: [f64; 2]) -> [f64; 2] {
+fn solve_two<const L: usize>(m: [[[f64; L]; 2]; 2], r: [[f64; L]; 2]) -> [[f64; L]; 2] {
+    use std::array::from_fn;
     // NaN aside (the step then fails either way), `total_cmp` on moduli is `≥`.
-    let swap = m[1][0].abs() >= m[0][0].abs();
-    let pick = |a: f64, b: f64| if swap { b } else { a };
-    let (top, bottom) = (
-        [pick(m[0][0], m[1][0]), pick(m[0][1], m[1][1])],
-        [pick(m[1][0], m[0][0]), pick(m[1][1], m[0][1])],
+    let swap: [bool; L] = from_fn(|l| m[1][0][l].abs() >= m[0][0][l].abs());
+    let (t0, t1) = (
+        pick(&swap, &m[0][0], &m[1][0]),
+        pick(&swap, &m[0][1], &m[1][1]),
     );
-    let (r0, r1) = (pick(r[0], r[1]), pick(r[1], r[0]));
-    let factor = bottom[0] / top[0];
-    let m11 = bottom[1] - factor * top[1];
-    let r1 = r1 - factor * r0;
-    let y1 = r1 / m11;
-    let y0 = (r0 - top[1] * y1) / top[0];
+    let (b0, b1) = (
+        pick(&swap, &m[1][0], &m[0][0]),
+        pick(&swap, &m[1][1], &m[0][1]),
+    );
+    let (r0, r1) = (pick(&swap, &r[0], &r[1]), pick(&swap, &r[1], &r[0]));
+    let factor: [f64; L] = from_fn(|l| b0[l] / t0[l]);
+    let m11: [f64; L] = from_fn(|l| b1[l] - factor[l] * t1[l]);
+    let r1: [f64; L] = from_fn(|l| r1[l] - factor[l] * r0[l]);
+    let y1: [f64; L] = from_fn(|l| r1[l] / m11[l]);
+    let y0: [f64; L] = from_fn(|l| (r0[l] - t1[l] * y1[l]) / t0[l]);
     [y0, y1]
+}
+
+/// `b` where `swap`, else `a`, lane by lane.
+#[inline(always)]
+fn pick<const L: usize>(swap: &[bool; L], a: &[f64; L], b: &[f64; L]) -> [f64; L] {
+    std::array::from_fn(|l| if swap[l] { b[l] } else { a[l] })
 }
 
 /// Solves `m·y = r` for the leading `s × s` block in place (`r` becomes `y`),
@@ -303,15 +316,13 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
             rhs[i] = k[i].plus(&[(-1.0, &f)]);
         }
         newton.solve(rhs);
+        // `kᵢ − du` as `kᵢ + (−1)·du` (the same bits), whole vectors at a
+        // time: component by component it kept a sweep's lanes scalar.
         let (mut step, mut size) = (0.0_f64, 0.0_f64);
         for (ki, du) in k.iter_mut().zip(rhs.iter()) {
-            for p in 0..n {
-                let du = du.component(p);
-                let value = ki.component(p) - du;
-                ki.set_component(p, value);
-                step = step.max(du.abs());
-                size = size.max(value.abs());
-            }
+            ki.axpy(-1.0, du);
+            step = step.max(du.norm_inf());
+            size = size.max(ki.norm_inf());
         }
         if !(step.is_finite() && size.is_finite()) {
             return Err(StepError::Singular);
@@ -352,17 +363,16 @@ impl<V: Vector> NewtonSystem<'_, V> {
         let Some((diagonal, lus)) = self.lus else {
             // `entry(p, p, i, j)`, with A² and the component's Jacobians read once.
             if s == 2 {
-                for p in 0..n {
-                    let (jxp, jvp) = self.jacobians.at(p, p);
-                    let m = |i: usize, j: usize| {
-                        newton_entry(i == j, a2s[i][j], a[i][j], dt, (jxp, jvp))
-                    };
-                    let [y0, y1] = solve_two(
-                        [[m(0, 0), m(0, 1)], [m(1, 0), m(1, 1)]],
-                        [rhs[0].component(p), rhs[1].component(p)],
-                    );
-                    rhs[0].set_component(p, y0);
-                    rhs[1].set_component(p, y1);
+                // Blocks of components (a sweep's lanes) solved together,
+                // the rest one at a time: the same bits either way.
+                let mut p = 0;
+                while p + TWO_BLOCK <= n {
+                    self.solve_two_block::<TWO_BLOCK>(p, rhs);
+                    p += TWO_BLOCK;
+                }
+                while p < n {
+                    self.solve_two_block::<1>(p, rhs);
+                    p += 1;
                 }
                 return;
             }
@@ -397,6 +407,34 @@ impl<V: Vector> NewtonSystem<'_, V> {
         }
         for (r, value) in column.col(0).iter().enumerate() {
             rhs[r / n].set_component(r % n, *value);
+        }
+    }
+}
+
+/// Components [`NewtonSystem::solve_two_block`] takes at once: a sweep's lane count.
+const TWO_BLOCK: usize = crate::simd::LANES;
+
+impl<V: Vector> NewtonSystem<'_, V> {
+    /// The two-stage systems of components `p..p + B`: their Newton matrices
+    /// (`entry(p, p, i, j)`) and right-hand sides read into lanes, solved by
+    /// [`solve_two`], written back.
+    #[inline(always)]
+    fn solve_two_block<const B: usize>(&self, p: usize, rhs: &mut [V]) {
+        use std::array::from_fn;
+        let (dt, a, a2s) = (self.dt, self.a, &self.a2s);
+        let jacobians: [(f64, f64); B] = from_fn(|l| self.jacobians.at(p + l, p + l));
+        let m: [[[f64; B]; 2]; 2] = from_fn(|i| {
+            from_fn(|j| {
+                let (a2, aij) = (a2s[i][j], a[i][j]);
+                from_fn(|l| newton_entry(i == j, a2, aij, dt, jacobians[l]))
+            })
+        });
+        let r: [[f64; B]; 2] = from_fn(|i| from_fn(|l| rhs[i].component(p + l)));
+        let y = solve_two(m, r);
+        for (i, yi) in y.iter().enumerate() {
+            for (l, value) in yi.iter().enumerate() {
+                rhs[i].set_component(p + l, *value);
+            }
         }
     }
 }
