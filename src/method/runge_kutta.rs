@@ -594,6 +594,13 @@ const STACK_STAGES: usize = 8;
 impl Tableau {
     /// The step, and with `ESTIMATE` the embedded error estimate from the same
     /// stages, written to `error` (see [`ExplicitRk`]'s for why not returned).
+    ///
+    /// A coupled system of two stages (Gauss–Legendre 2) and a single
+    /// sequential stage (implicit midpoint) run with the count as a constant,
+    /// so that the loops over the stages are unrolled and the stages stay in
+    /// registers (read at run time, the count kept them in memory behind
+    /// bounds checks: both 1.5–1.8× in a sweep). Only those two: each
+    /// constant is another copy of the step in every sweep kernel.
     #[inline(always)]
     fn advance_estimating<const ESTIMATE: bool, V: Vector, F: Force<V>>(
         &self,
@@ -602,17 +609,44 @@ impl Tableau {
         dt: f64,
         error: &mut Option<(V, V)>,
     ) -> Result<(), StepError> {
-        let s = self.b.len();
+        let structure = self.structure();
+        let (f, x, st) = (force, state, structure);
+        match (self.b.len(), structure == Structure::FullyImplicit) {
+            (2, true) => self.advance_stages::<ESTIMATE, 2, true, V, F>(f, x, dt, error, st),
+            (_, true) => self.advance_stages::<ESTIMATE, 0, true, V, F>(f, x, dt, error, st),
+            (1, false) => self.advance_stages::<ESTIMATE, 1, false, V, F>(f, x, dt, error, st),
+            (_, false) => self.advance_stages::<ESTIMATE, 0, false, V, F>(f, x, dt, error, st),
+        }
+    }
+
+    /// [`Tableau::advance_estimating`] with `N` stages (the tableau's count,
+    /// read at run time, where `N = 0`), the stages coupled (`COUPLED`, the
+    /// fully implicit structure) or solved one after another.
+    #[inline(always)]
+    fn advance_stages<
+        const ESTIMATE: bool,
+        const N: usize,
+        const COUPLED: bool,
+        V: Vector,
+        F: Force<V>,
+    >(
+        &self,
+        force: &F,
+        state: &mut State<V>,
+        dt: f64,
+        error: &mut Option<(V, V)>,
+        structure: Structure,
+    ) -> Result<(), StepError> {
+        let s = if N == 0 { self.b.len() } else { N };
+        let (a, b, c) = (&self.a[..s], &self.b[..s], &self.c[..s]);
         let mut estimate = |kx: &[V], kv: &[V]| {
             if ESTIMATE && let Some(e) = &self.b_embedded {
-                *error = Some(embedded_error(&self.b, e, kx, kv, dt));
+                *error = Some(embedded_error(b, e, kx, kv, dt));
             }
         };
-        let structure = self.structure();
         // Reused only when explicit: an implicit stage's force is Newton's
         // solution, not a(x₊, v₊) evaluated.
-        let fsal =
-            structure == Structure::Explicit && is_fsal(&self.a[s - 1], &self.b, self.c[s - 1]);
+        let fsal = structure == Structure::Explicit && is_fsal(&a[s - 1], b, c[s - 1]);
         let mut x_last = None;
         // The stages on the stack up to STACK_STAGES: two `Vec`s per step were
         // a fifth of implicit midpoint's sweep (millions of steps, on lanes).
@@ -627,19 +661,19 @@ impl Tableau {
             kv_heap = vec![zero.clone(); s];
             (&mut kx_heap[..], &mut kv_heap[..])
         };
-        if structure == Structure::FullyImplicit {
+        if COUPLED {
             let start = (&state.x, &state.v, state.t);
-            coupled_stages(force, start, dt, &self.a, &self.c, kx, kv)?;
+            coupled_stages(force, start, dt, a, c, kx, kv)?;
             state.accel = None;
-            advance(state, &self.b, kx, kv, dt);
+            advance(state, b, kx, kv, dt);
             estimate(kx, kv);
             return Ok(());
         }
         let mut cached = state.accel.take();
         for i in 0..s {
-            let (xi, vi) = stage_point(state, &self.a[i][..i], kx, kv, dt);
-            let t = state.t + self.c[i] * dt;
-            let h = dt * self.a[i][i];
+            let (xi, vi) = stage_point(state, &a[i][..i], kx, kv, dt);
+            let t = state.t + c[i] * dt;
+            let h = dt * a[i][i];
             let (vi, ki) = if h == 0.0 {
                 let ki = match (i, cached.take()) {
                     (0, Some(a)) => a,
@@ -676,7 +710,7 @@ impl Tableau {
         estimate(kx, kv);
         match x_last {
             Some(x) => state.set(x, kx[s - 1].clone(), Some(kv[s - 1].clone()), dt),
-            None => advance(state, &self.b, kx, kv, dt),
+            None => advance(state, b, kx, kv, dt),
         }
         Ok(())
     }

@@ -363,6 +363,72 @@ fn gauss_legendre_3_from_a_file_is_the_6_6_pade_approximant() {
     }
 }
 
+/// Tableau files of one and two sequential stages (the step's fixed-count
+/// paths) against their stability functions `R(z)` at the eigenvalues
+/// `z = −δ/2 ± i√(Ω² − δ²/4)` of `A` (Δt = 1): forward Euler `1 + z`,
+/// Heun `1 + z + z²/2`, backward Euler `1/(1 − z)`, and the two-stage SDIRK
+/// with `γ = 1 − 1/√2`, `(1 + (1 − 2γ)z)/(1 − γz)²`; and the sweep's
+/// kernels give `eig`'s classes on a row of lanes.
+#[test]
+fn sequential_tableaux_of_one_and_two_stages_have_their_stability_functions() {
+    let gamma = 1.0 - 0.5f64.sqrt();
+    type Stability = Box<dyn Fn(Complex64) -> Complex64>;
+    let cases: [(&str, String, Stability); 4] = [
+        (
+            "forward-euler-file",
+            "a = [[0]]\nb = [1]\nc = [0]\n".into(),
+            Box::new(|z| 1.0 + z),
+        ),
+        (
+            "heun-file",
+            "a = [[0, 0], [1, 0]]\nb = [0.5, 0.5]\nc = [0, 1]\n".into(),
+            Box::new(|z| 1.0 + z + z * z / 2.0),
+        ),
+        (
+            "backward-euler-file",
+            "a = [[1]]\nb = [1]\nc = [1]\n".into(),
+            Box::new(|z| 1.0 / (1.0 - z)),
+        ),
+        (
+            "sdirk2-file",
+            format!(
+                "a = [[{gamma:?}, 0], [{:?}, {gamma:?}]]\nb = [{:?}, {gamma:?}]\nc = [{gamma:?}, 1]\n",
+                1.0 - gamma,
+                1.0 - gamma
+            ),
+            Box::new(move |z| {
+                (1.0 + (1.0 - 2.0 * gamma) * z) / ((1.0 - gamma * z) * (1.0 - gamma * z))
+            }),
+        ),
+    ];
+    for (name, text, stability) in cases {
+        let file = crate::support::temp_file(
+            &format!("{name}.toml"),
+            &format!("name = \"{name}\"\n{text}"),
+        );
+        let method = m(&format!("rk:{}", file.display()));
+        for (w, d) in [(0.3, 0.0), (1.0, 0.0), (1.9, 0.5), (3.0, 1.0)] {
+            let s = spectrum(&method, w, d).unwrap();
+            let z = Complex64::new(-d / 2.0, (w * w - d * d / 4.0).sqrt());
+            let want = stability(z);
+            for l in &s.eigenvalues[..2] {
+                let l = Complex64::new(l.re, l.im);
+                let error = (l - want).norm().min((l - want.conj()).norm());
+                assert!(error < 1e-13, "{name} at Ω = {w}, δ = {d}: {l} vs {want}");
+            }
+            let grid = Grid {
+                omega: Interval { lo: w, hi: w + 7.0 },
+                delta: Interval { lo: d, hi: d },
+                resolution: 8,
+            };
+            for p in sweep(&method, &grid, 1e-12) {
+                let class = spectrum(&method, p.omega, d).unwrap().class;
+                assert_eq!(p.class, class, "{name} at Ω = {}, δ = {d}", p.omega);
+            }
+        }
+    }
+}
+
 /// `2×2` matrices of one drift and one kick on `x'' = −Ω²x` (Δt = 1).
 fn splitting_matrix(drift: &[f64], kick: &[f64], w: f64) -> Vec<Vec<f64>> {
     let mut g = vec![vec![1.0, 0.0], vec![0.0, 1.0]];
