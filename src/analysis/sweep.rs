@@ -132,15 +132,12 @@ fn point_of(g: &Amplification, omega: f64, delta: f64, tol: f64) -> SweepPoint {
     }
 }
 
-/// The most lanes any kernel uses ([`simd`]).
-const MAX_LANES: usize = 8;
-
 /// The Ω of each column, computed once per sweep (no division per point),
-/// and the row's length: the list is padded to a multiple of [`MAX_LANES`]
+/// and the row's length: the list is padded to a multiple of [`simd::LANES`]
 /// by repeating the last column (computed, never counted or written).
 fn column_omegas(grid: &Grid) -> (Vec<f64>, usize) {
     let n = grid.resolution;
-    let padded = n.div_ceil(MAX_LANES) * MAX_LANES;
+    let padded = n.div_ceil(simd::LANES) * simd::LANES;
     let omegas = (0..padded)
         .map(|i| grid.omega.point(i.min(n.saturating_sub(1)), n))
         .collect();

@@ -328,37 +328,53 @@ fn gauss_legendre_3_from_a_file_is_the_6_6_pade_approximant() {
         let p = |z: Complex64| 1.0 + z / 2.0 + z * z / 10.0 + z * z * z / 120.0;
         p(z) / p(-z)
     };
-    for (w, d) in [
+    let points = [
         (0.3, 0.0),
         (1.0, 0.0),
         (3.0, 0.0),
         (30.0, 0.0),
         (2.0, 1.0),
         (5.0, 3.0),
-    ] {
-        let s = spectrum(&gl3, w, d).unwrap();
+    ];
+    assert_stability_function("gauss-legendre-3", &gl3, &points, &pade, 1e-12);
+}
+
+/// At each underdamped `(Ω, δ)`: `G`'s two eigenvalues are `R(z)` and
+/// `R(z̄)` (in either order, to `tol`) at the eigenvalues
+/// `z = −δ/2 ± i√(Ω² − δ²/4)` of `A` (Δt = 1), and both sweep kernels
+/// (points, and counts on a row of 8 lanes from that Ω) give `eig`'s classes.
+fn assert_stability_function(
+    name: &str,
+    method: &Method,
+    points: &[(f64, f64)],
+    r: &dyn Fn(Complex64) -> Complex64,
+    tol: f64,
+) {
+    for &(w, d) in points {
+        let s = spectrum(method, w, d).unwrap();
         let z = Complex64::new(-d / 2.0, (w * w - d * d / 4.0).sqrt());
-        let want = pade(z);
-        // The pair is R(z) and its conjugate R(z̄), in either order.
-        let l = Complex64::new(s.eigenvalues[0].re, s.eigenvalues[0].im);
-        let error = (l - want).norm().min((l - want.conj()).norm());
-        assert!(error < 1e-12, "Ω = {w}, δ = {d}: {l} vs {want}");
-        // The sweep's kernels (points, and counts on 8 lanes) give eig's classes.
+        let want = r(z);
+        for l in &s.eigenvalues[..2] {
+            let l = Complex64::new(l.re, l.im);
+            let error = (l - want).norm().min((l - want.conj()).norm());
+            assert!(error < tol, "{name} at Ω = {w}, δ = {d}: {l} vs {want}");
+        }
         let grid = Grid {
             omega: Interval { lo: w, hi: w + 7.0 },
             delta: Interval { lo: d, hi: d },
             resolution: 8,
         };
         let mut counts = [0u64; 3];
-        for p in sweep(&gl3, &grid, 1e-12) {
-            let class = spectrum(&gl3, p.omega, d).unwrap().class;
-            assert_eq!(p.class, class, "Ω = {}, δ = {d}", p.omega);
+        for p in sweep(method, &grid, 1e-12) {
+            let class = spectrum(method, p.omega, d).unwrap().class;
+            assert_eq!(p.class, class, "{name} at Ω = {}, δ = {d}", p.omega);
             counts[class as usize] += 1;
         }
-        let c = sweep_counts(&gl3, &grid, 1e-12);
+        let c = sweep_counts(method, &grid, 1e-12);
         assert_eq!(
             [c.unstable, c.stable_oscillating, c.stable_monotone],
-            counts
+            counts,
+            "{name} at δ = {d}"
         );
     }
 }
@@ -407,25 +423,8 @@ fn sequential_tableaux_of_one_and_two_stages_have_their_stability_functions() {
             &format!("name = \"{name}\"\n{text}"),
         );
         let method = m(&format!("rk:{}", file.display()));
-        for (w, d) in [(0.3, 0.0), (1.0, 0.0), (1.9, 0.5), (3.0, 1.0)] {
-            let s = spectrum(&method, w, d).unwrap();
-            let z = Complex64::new(-d / 2.0, (w * w - d * d / 4.0).sqrt());
-            let want = stability(z);
-            for l in &s.eigenvalues[..2] {
-                let l = Complex64::new(l.re, l.im);
-                let error = (l - want).norm().min((l - want.conj()).norm());
-                assert!(error < 1e-13, "{name} at Ω = {w}, δ = {d}: {l} vs {want}");
-            }
-            let grid = Grid {
-                omega: Interval { lo: w, hi: w + 7.0 },
-                delta: Interval { lo: d, hi: d },
-                resolution: 8,
-            };
-            for p in sweep(&method, &grid, 1e-12) {
-                let class = spectrum(&method, p.omega, d).unwrap().class;
-                assert_eq!(p.class, class, "{name} at Ω = {}, δ = {d}", p.omega);
-            }
-        }
+        let points = [(0.3, 0.0), (1.0, 0.0), (1.9, 0.5), (3.0, 1.0)];
+        assert_stability_function(name, &method, &points, &*stability, 1e-13);
     }
 }
 
