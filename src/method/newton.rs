@@ -118,7 +118,7 @@ const SMALL: usize = 4;
 /// maxima, so the rows swap when `|m₁₀| ≥ |m₀₀|`), and each operation is a
 /// loop over the lanes of its own, which the compiler turns into vector
 /// instructions: written as one loop over components with the elimination
-/// in its body, it stayed scalar (a third of Gauss–Legendre 2's time).
+/// in its body, it stayed scalar (a third of Gauss–Legendre 2's samples).
 #[inline(always)]
 fn solve_two<const L: usize>(m: [[[f64; L]; 2]; 2], r: [[f64; L]; 2]) -> [[f64; L]; 2] {
     use std::array::from_fn;
@@ -337,6 +337,9 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
     })
 }
 
+/// Components [`NewtonSystem::solve_two_block`] takes at once: a sweep's lane count.
+const TWO_BLOCK: usize = crate::simd::LANES;
+
 /// The Newton system of [`coupled_stages`], factored once per step.
 /// Functions, not closures: a closure called from a sweep's target-feature
 /// kernel is compiled for baseline instructions and not inlined (the
@@ -409,12 +412,7 @@ impl<V: Vector> NewtonSystem<'_, V> {
             rhs[r / n].set_component(r % n, *value);
         }
     }
-}
 
-/// Components [`NewtonSystem::solve_two_block`] takes at once: a sweep's lane count.
-const TWO_BLOCK: usize = crate::simd::LANES;
-
-impl<V: Vector> NewtonSystem<'_, V> {
     /// The two-stage systems of components `p..p + B`: their Newton matrices
     /// (`entry(p, p, i, j)`) and right-hand sides read into lanes, solved by
     /// [`solve_two`], written back.

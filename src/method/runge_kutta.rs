@@ -610,12 +610,20 @@ impl Tableau {
         error: &mut Option<(V, V)>,
     ) -> Result<(), StepError> {
         let structure = self.structure();
-        let (f, x, st) = (force, state, structure);
-        match (self.b.len(), structure == Structure::FullyImplicit) {
-            (2, true) => self.advance_stages::<ESTIMATE, 2, true, V, F>(f, x, dt, error, st),
-            (_, true) => self.advance_stages::<ESTIMATE, 0, true, V, F>(f, x, dt, error, st),
-            (1, false) => self.advance_stages::<ESTIMATE, 1, false, V, F>(f, x, dt, error, st),
-            (_, false) => self.advance_stages::<ESTIMATE, 0, false, V, F>(f, x, dt, error, st),
+        let coupled = structure == Structure::FullyImplicit;
+        match (self.b.len(), coupled) {
+            (2, true) => {
+                self.advance_stages::<ESTIMATE, 2, true, V, F>(force, state, dt, error, structure)
+            }
+            (_, true) => {
+                self.advance_stages::<ESTIMATE, 0, true, V, F>(force, state, dt, error, structure)
+            }
+            (1, false) => {
+                self.advance_stages::<ESTIMATE, 1, false, V, F>(force, state, dt, error, structure)
+            }
+            (_, false) => {
+                self.advance_stages::<ESTIMATE, 0, false, V, F>(force, state, dt, error, structure)
+            }
         }
     }
 
