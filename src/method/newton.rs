@@ -292,8 +292,10 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
     let zero = x.zeros_like();
     let (mut xs_stack, mut rhs_stack, mut xs_heap, mut rhs_heap);
     let (xs, rhs): (&mut [V], &mut [V]) = if s <= SMALL {
-        xs_stack = std::array::from_fn::<V, SMALL, _>(|_| zero.clone());
-        rhs_stack = std::array::from_fn::<V, SMALL, _>(|_| zero.clone());
+        // Literal arrays, not `array::from_fn`: its closure stayed a call
+        // out of the sweep's target-feature kernel (a sixth of Gauss–Legendre 2's time).
+        xs_stack = [zero.clone(), zero.clone(), zero.clone(), zero.clone()];
+        rhs_stack = [zero.clone(), zero.clone(), zero.clone(), zero.clone()];
         (&mut xs_stack[..s], &mut rhs_stack[..s])
     } else {
         xs_heap = vec![zero.clone(); s];
@@ -418,16 +420,30 @@ impl<V: Vector> NewtonSystem<'_, V> {
     /// [`solve_two`], written back.
     #[inline(always)]
     fn solve_two_block<const B: usize>(&self, p: usize, rhs: &mut [V]) {
-        use std::array::from_fn;
         let (dt, a, a2s) = (self.dt, self.a, &self.a2s);
-        let jacobians: [(f64, f64); B] = from_fn(|l| self.jacobians.at(p + l, p + l));
-        let m: [[[f64; B]; 2]; 2] = from_fn(|i| {
-            from_fn(|j| {
-                let (a2, aij) = (a2s[i][j], a[i][j]);
-                from_fn(|l| newton_entry(i == j, a2, aij, dt, jacobians[l]))
-            })
-        });
-        let r: [[f64; B]; 2] = from_fn(|i| from_fn(|l| rhs[i].component(p + l)));
+        // Loops filling arrays, not nested `array::from_fn` (its closures
+        // stayed calls out of the sweep's target-feature kernel: a quarter of
+        // Gauss–Legendre 2's time), and the coefficients and Jacobians read
+        // first, so that the loops over the lanes hold arithmetic only (a
+        // load through `a`'s rows or a match on the Jacobians kept them scalar).
+        let a2 = [[a2s[0][0], a2s[0][1]], [a2s[1][0], a2s[1][1]]];
+        let aij = [[a[0][0], a[0][1]], [a[1][0], a[1][1]]];
+        let (mut jx, mut jv) = ([0.0; B], [0.0; B]);
+        for l in 0..B {
+            (jx[l], jv[l]) = self.jacobians.at(p + l, p + l);
+        }
+        let mut m = [[[0.0; B]; 2]; 2];
+        let mut r = [[0.0; B]; 2];
+        for i in 0..2 {
+            for j in 0..2 {
+                for l in 0..B {
+                    m[i][j][l] = newton_entry(i == j, a2[i][j], aij[i][j], dt, (jx[l], jv[l]));
+                }
+            }
+            for (l, ril) in r[i].iter_mut().enumerate() {
+                *ril = rhs[i].component(p + l);
+            }
+        }
         let y = solve_two(m, r);
         for (i, yi) in y.iter().enumerate() {
             for (l, value) in yi.iter().enumerate() {
