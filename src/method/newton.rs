@@ -111,40 +111,27 @@ impl<V: Vector> ImplicitStage<'_, V> {
 /// The most stages whose per-component systems [`coupled_stages`] solves on the stack.
 const SMALL: usize = 4;
 
-/// [`solve_small`] for `s = 2` on `L` independent systems at once (lane
-/// `l`: `m[·][·][l]·y[l] = r[l]`), the same operations on the same numbers
-/// as the general elimination, so the same bits. Branch-free: the row swap
-/// of partial pivoting is a select (`max_by` keeps the last of equal
-/// maxima, so the rows swap when `|m₁₀| ≥ |m₀₀|`), and each operation is a
-/// loop over the lanes of its own, which the compiler turns into vector
-/// instructions: written as one loop over components with the elimination
-/// in its body, it stayed scalar (a third of Gauss–Legendre 2's samples).
+/// `L` independent 2×2 systems at once (lane `l`: `m[·][·][l]·y[l] = r[l]`)
+/// by Cramer's rule: `y₀ = (m₁₁r₀ − m₀₁r₁)/det`, `y₁ = (m₀₀r₁ − m₁₀r₀)/det`,
+/// `det = m₀₀m₁₁ − m₀₁m₁₀`. For n = 2 it is forward stable though not
+/// backward stable (Moler 1974; Higham, *Accuracy and Stability of Numerical
+/// Algorithms*): the error in `y` is of elimination's order, `cond(m)·ε·|y|`,
+/// which is what `G` needs (its residual can be larger; nothing here uses
+/// it). Its two divisions are independent:
+/// elimination chains three, and that chain was the longest of a
+/// Gauss–Legendre 2 step. Its products of two entries overflow past entries
+/// of about 1e154 (Ω ≈ 1e77, far past the 1e8 the commands accept); a zero
+/// determinant leaves infinities or NaN, which the caller reports as a
+/// singular step. Each operation is a loop over the lanes of its own, which
+/// the compiler turns into vector instructions.
 #[inline(always)]
 fn solve_two<const L: usize>(m: [[[f64; L]; 2]; 2], r: [[f64; L]; 2]) -> [[f64; L]; 2] {
     use std::array::from_fn;
-    // NaN aside (the step then fails either way), `total_cmp` on moduli is `≥`.
-    let swap: [bool; L] = from_fn(|l| m[1][0][l].abs() >= m[0][0][l].abs());
-    let (t0, t1) = (
-        pick(&swap, &m[0][0], &m[1][0]),
-        pick(&swap, &m[0][1], &m[1][1]),
-    );
-    let (b0, b1) = (
-        pick(&swap, &m[1][0], &m[0][0]),
-        pick(&swap, &m[1][1], &m[0][1]),
-    );
-    let (r0, r1) = (pick(&swap, &r[0], &r[1]), pick(&swap, &r[1], &r[0]));
-    let factor: [f64; L] = from_fn(|l| b0[l] / t0[l]);
-    let m11: [f64; L] = from_fn(|l| b1[l] - factor[l] * t1[l]);
-    let r1: [f64; L] = from_fn(|l| r1[l] - factor[l] * r0[l]);
-    let y1: [f64; L] = from_fn(|l| r1[l] / m11[l]);
-    let y0: [f64; L] = from_fn(|l| (r0[l] - t1[l] * y1[l]) / t0[l]);
+    let [[m00, m01], [m10, m11]] = m;
+    let det: [f64; L] = from_fn(|l| m00[l] * m11[l] - m01[l] * m10[l]);
+    let y0 = from_fn(|l| (m11[l] * r[0][l] - m01[l] * r[1][l]) / det[l]);
+    let y1 = from_fn(|l| (m00[l] * r[1][l] - m10[l] * r[0][l]) / det[l]);
     [y0, y1]
-}
-
-/// `b` where `swap`, else `a`, lane by lane.
-#[inline(always)]
-fn pick<const L: usize>(swap: &[bool; L], a: &[f64; L], b: &[f64; L]) -> [f64; L] {
-    std::array::from_fn(|l| if swap[l] { b[l] } else { a[l] })
 }
 
 /// Solves `m·y = r` for the leading `s × s` block in place (`r` becomes `y`),
@@ -234,8 +221,9 @@ impl<V: Vector> Jacobians<V> {
 /// unknowns `K_i = a(X_i, V_i, t + c_iΔt)` have the Newton matrix with blocks
 /// `δ_ij·I − Δt²·(A²)_ij·∂a/∂x − Δt·a_ij·∂a/∂v`. Diagonal Jacobians give `n`
 /// independent `s × s` systems, one per component (so that a component's
-/// result does not depend on its neighbours, bit for bit): up to [`SMALL`]
-/// stages by Gaussian elimination on the stack, beyond by faer's LU; dense
+/// result does not depend on its neighbours, bit for bit): two stages by
+/// Cramer's rule on lanes ([`solve_two`]), up to [`SMALL`] by Gaussian
+/// elimination on the stack, beyond by faer's LU; dense
 /// ones one `sn × sn` LU (faer) per step. Writes the stage velocities `V_i`
 /// to `velocities` and the accelerations `K_i` to `k` (both `s` long).
 #[inline(always)]
