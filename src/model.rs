@@ -133,6 +133,11 @@ impl<const L: usize> Vector for VecN<L> {
     fn norm_inf(&self) -> f64 {
         self.0.iter().fold(0.0, |m, c| m.max(c.abs()))
     }
+    /// `&`, not `all`'s early exit: lane compares and one mask, no branch per lane.
+    #[inline]
+    fn is_finite(&self) -> bool {
+        self.0.iter().fold(true, |all, c| all & c.is_finite())
+    }
     #[inline]
     fn dim(&self) -> usize {
         L

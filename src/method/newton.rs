@@ -308,16 +308,27 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
         newton.solve(rhs);
         // `kᵢ − du` as `kᵢ + (−1)·du` (the same bits), whole vectors at a
         // time: component by component it kept a sweep's lanes scalar.
-        let (mut step, mut size) = (0.0_f64, 0.0_f64);
+        let mut finite = true;
         for (ki, du) in k.iter_mut().zip(rhs.iter()) {
             ki.axpy(-1.0, du);
-            step = step.max(du.norm_inf());
-            size = size.max(ki.norm_inf());
+            finite &= ki.is_finite();
         }
-        if !(step.is_finite() && size.is_finite()) {
+        // A singular system leaves infinities or NaN (which `max` in the
+        // norms below would pass over).
+        if !finite {
             return Err(StepError::Singular);
         }
-        if linear || step <= NEWTON_RELATIVE_TOLERANCE * size.max(f64::MIN_POSITIVE) {
+        // For a linear force the one iteration is exact: no norms (a fifth
+        // of a Gauss–Legendre 2 sweep's time).
+        let converged = linear || {
+            let (mut step, mut size) = (0.0_f64, 0.0_f64);
+            for (ki, du) in k.iter().zip(rhs.iter()) {
+                step = step.max(du.norm_inf());
+                size = size.max(ki.norm_inf());
+            }
+            step <= NEWTON_RELATIVE_TOLERANCE * size.max(f64::MIN_POSITIVE)
+        };
+        if converged {
             stage_values((x, v), dt, a, k, xs, velocities);
             return Ok(());
         }

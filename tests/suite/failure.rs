@@ -173,3 +173,39 @@ fn damping_just_inside_decays_and_just_outside_grows() {
          symplectic-euler-b, stormer-verlet, forest-ruth, yoshida4, dopri5, bs3"
     );
 }
+
+/// A coupled two-stage tableau whose Newton matrix is exactly singular:
+/// with `A = [[1/2, 1/2], [1/2, 1/2]]` (`A² = A`, eigenvalues 0 and 1) each
+/// component's matrix is `I + (Δt·D + Δt²·K)·A`, singular where
+/// `Δt·D + Δt²·K = −1`. There the step is an error (`Singular`) from every
+/// start, also from rest and from `x = 1`, where the solve is 0/0 (NaN, which
+/// a norm built with `max` passes over), not from `v = 1` only (±∞); just
+/// beside it, at −1/2, `I − A/2` is regular and the step succeeds.
+#[test]
+fn a_singular_coupled_newton_system_is_an_error_not_a_nan_state() {
+    use steplab::method::{State, Structure, Tableau};
+    use steplab::model::StepError;
+    let tableau = Tableau {
+        name: "singular".into(),
+        description: "A = [[1/2, 1/2], [1/2, 1/2]]".into(),
+        order: None,
+        a: vec![vec![0.5, 0.5], vec![0.5, 0.5]],
+        b: vec![0.5, 0.5],
+        c: vec![1.0, 1.0],
+        b_embedded: None,
+    };
+    assert_eq!(tableau.structure(), Structure::FullyImplicit);
+    for (x, v) in [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)] {
+        let mut state = State::new(x, v, 0.0);
+        let singular = tableau.step(&LinearForce::spring(0.0, -1.0), &mut state, 1.0);
+        assert_eq!(singular, Err(StepError::Singular), "from ({x}, {v})");
+        let mut state = State::new(x, v, 0.0);
+        tableau
+            .step(&LinearForce::spring(0.0, -0.5), &mut state, 1.0)
+            .expect("I − A/2 is regular");
+        assert!(
+            state.x.is_finite() && state.v.is_finite(),
+            "from ({x}, {v})"
+        );
+    }
+}
