@@ -173,21 +173,36 @@ pub fn amplification_lanes<M: Integrator + ?Sized, const S: usize, const L: usiz
     omega: &[f64; L],
     delta: &[f64; L],
 ) -> Result<[[VecN<L>; S]; S], StepError> {
+    let mut g = [[VecN([0.0; L]); S]; S];
+    amplification_lanes_into(method, slots, omega, delta, &mut g)?;
+    Ok(g)
+}
+
+/// [`amplification_lanes`] written into `g`: a sweep keeps one `G` per
+/// chunk in place instead of returning it (a 3×3 `G` of 8 lanes is 576
+/// bytes, and each return copied it).
+#[inline(always)]
+pub fn amplification_lanes_into<M: Integrator + ?Sized, const S: usize, const L: usize>(
+    method: &M,
+    slots: [Slot; S],
+    omega: &[f64; L],
+    delta: &[f64; L],
+    g: &mut [[VecN<L>; S]; S],
+) -> Result<(), StepError> {
     let force = LaneSprings {
         k: std::array::from_fn(|l| omega[l] * omega[l]),
         d: *delta,
     };
     let zero = VecN([0.0; L]);
-    let mut g = [[zero; S]; S];
     for j in 0..S {
         let mut state = State::new(zero, zero, 0.0);
         *state.slot_mut(slots[j]) = VecN([1.0; L]);
         method.step(&force, &mut state, 1.0)?;
-        for i in 0..S {
-            g[i][j] = *state.slot(slots[i]);
+        for (i, row) in g.iter_mut().enumerate() {
+            row[j] = *state.slot(slots[i]);
         }
     }
-    Ok(g)
+    Ok(())
 }
 
 /// [`amplification_lanes`] for the `(x, v)` layout ([`crate::method::XV`]),

@@ -13,8 +13,8 @@ use serde::Serialize;
 
 use super::decision::{Decision2, polynomial_decision};
 use super::linearise::{
-    Amplification, MAX_STATE, amplification_lanes, amplification_lanes_xv, amplification_matrix,
-    lane_matrix,
+    Amplification, MAX_STATE, amplification_lanes_into, amplification_lanes_xv,
+    amplification_matrix, lane_matrix,
 };
 use super::spectrum::{Class, class_of_matrix, classify_matrix};
 use crate::method::{Integrator, Method, MethodVisitor, Slot};
@@ -164,10 +164,11 @@ trait ChunkVisitor<const S: usize, const L: usize> {
 }
 
 /// How a walk obtains the `L` matrices of a chunk: the method's own step on
-/// the basis vectors ([`amplification_lanes`]).
+/// the basis vectors ([`amplification_lanes_into`]).
 trait ProbeLanes<const S: usize, const L: usize> {
-    /// `G` at each `(Ω_l, δ)`; `None` where a lane failed to step.
-    fn matrices(&self, omega: &[f64; L], delta: f64) -> Option<[[VecN<L>; S]; S]>;
+    /// `G` at each `(Ω_l, δ)` written to `g`; false where a lane failed to
+    /// step. Written in place, not returned: each return copied `G`.
+    fn matrices(&self, omega: &[f64; L], delta: f64, g: &mut [[VecN<L>; S]; S]) -> bool;
 }
 
 /// Probes any layout through its slots.
@@ -180,8 +181,8 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ProbeLanes<S, L>
     for SlotProbe<'_, M, S>
 {
     #[inline(always)]
-    fn matrices(&self, omega: &[f64; L], delta: f64) -> Option<[[VecN<L>; S]; S]> {
-        amplification_lanes::<M, S, L>(self.method, self.slots, omega, &[delta; L]).ok()
+    fn matrices(&self, omega: &[f64; L], delta: f64, g: &mut [[VecN<L>; S]; S]) -> bool {
+        amplification_lanes_into::<M, S, L>(self.method, self.slots, omega, &[delta; L], g).is_ok()
     }
 }
 
@@ -190,12 +191,17 @@ struct XvProbe<'a, M: ?Sized>(&'a M);
 
 impl<M: Integrator + ?Sized, const S: usize, const L: usize> ProbeLanes<S, L> for XvProbe<'_, M> {
     #[inline(always)]
-    fn matrices(&self, omega: &[f64; L], delta: f64) -> Option<[[VecN<L>; S]; S]> {
+    fn matrices(&self, omega: &[f64; L], delta: f64, g: &mut [[VecN<L>; S]; S]) -> bool {
         // Used with S = 2 only; the indices just satisfy the type.
-        let g = amplification_lanes_xv::<M, L>(self.0, omega, &[delta; L]).ok()?;
-        Some(std::array::from_fn(|i| {
-            std::array::from_fn(|j| g[i % 2][j % 2])
-        }))
+        let Ok(xv) = amplification_lanes_xv::<M, L>(self.0, omega, &[delta; L]) else {
+            return false;
+        };
+        for (i, row) in g.iter_mut().enumerate() {
+            for (j, entry) in row.iter_mut().enumerate() {
+                *entry = xv[i % 2][j % 2];
+            }
+        }
+        true
     }
 }
 
@@ -240,6 +246,9 @@ fn walk_chunks<P, V, const S: usize, const L: usize>(
         |c: usize| -> &[f64; L] { omegas[c * L..(c + 1) * L].try_into().expect("chunks of L") };
     let chunks = omegas.len() / L;
     let mut c = 0;
+    // The chunks' matrices, written in place by the probe.
+    let mut g1 = [[VecN([0.0; L]); S]; S];
+    let mut g2 = g1;
     while c < chunks {
         // Two chunks at a time: their steps are independent chains of
         // operations that the processor overlaps (a step whose time is
@@ -251,13 +260,13 @@ fn walk_chunks<P, V, const S: usize, const L: usize>(
             if o1.contains(&0.0) || o2.contains(&0.0) {
                 break;
             }
-            let g1 = probe.matrices(o1, delta);
-            let g2 = probe.matrices(o2, delta);
-            if !visitor.chunk(c * L, o1, g1.as_ref()) {
+            let ok1 = probe.matrices(o1, delta, &mut g1);
+            let ok2 = probe.matrices(o2, delta, &mut g2);
+            if !visitor.chunk(c * L, o1, ok1.then_some(&g1)) {
                 break;
             }
             c += 1;
-            if !visitor.chunk(c * L, o2, g2.as_ref()) {
+            if !visitor.chunk(c * L, o2, ok2.then_some(&g2)) {
                 break;
             }
             c += 1;
@@ -266,12 +275,8 @@ fn walk_chunks<P, V, const S: usize, const L: usize>(
         while c < chunks {
             simd::keep_lanes_in_registers();
             let omega = chunk_of(c);
-            let g = if omega.contains(&0.0) {
-                None
-            } else {
-                probe.matrices(omega, delta)
-            };
-            if !visitor.chunk(c * L, omega, g.as_ref()) {
+            let ok = !omega.contains(&0.0) && probe.matrices(omega, delta, &mut g1);
+            if !visitor.chunk(c * L, omega, ok.then_some(&g1)) {
                 break;
             }
             c += 1;
