@@ -184,7 +184,7 @@ fn damping_just_inside_decays_and_just_outside_grows() {
 #[test]
 fn a_singular_coupled_newton_system_is_an_error_not_a_nan_state() {
     use steplab::method::{State, Structure, Tableau};
-    use steplab::model::StepError;
+    use steplab::model::{LaneSprings, StepError, VecN};
     let tableau = Tableau {
         name: "singular".into(),
         description: "A = [[1/2, 1/2], [1/2, 1/2]]".into(),
@@ -208,4 +208,13 @@ fn a_singular_coupled_newton_system_is_an_error_not_a_nan_state() {
             "from ({x}, {v})"
         );
     }
+    // The same on a sweep's lanes: one singular lane among regular ones
+    // fails the step, as the scalar step does.
+    let springs = LaneSprings {
+        k: [0.0; 8],
+        d: std::array::from_fn(|l| if l == 3 { -1.0 } else { -0.5 }),
+    };
+    let mut lanes = State::new(VecN([0.0; 8]), VecN([0.0; 8]), 0.0);
+    let singular = tableau.step(&springs, &mut lanes, 1.0);
+    assert_eq!(singular, Err(StepError::Singular), "lane 3 of 8");
 }
