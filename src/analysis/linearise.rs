@@ -156,31 +156,15 @@ pub fn amplification_matrices<M: Integrator + ?Sized, const S: usize, const L: u
 ) -> Result<[[VecN<L>; S]; S], StepError> {
     let layout = method.layout();
     debug_assert_eq!(layout.len(), S, "the state has S components");
-    amplification_lanes(
-        method,
-        std::array::from_fn(|i| layout[i].slot),
-        omega,
-        delta,
-    )
-}
-
-/// [`amplification_matrices`] with the layout's slots given: a caller that
-/// passes constants (`[X, V]`) lets the compiler keep the state in registers.
-#[inline(always)]
-pub fn amplification_lanes<M: Integrator + ?Sized, const S: usize, const L: usize>(
-    method: &M,
-    slots: [Slot; S],
-    omega: &[f64; L],
-    delta: &[f64; L],
-) -> Result<[[VecN<L>; S]; S], StepError> {
+    let slots = std::array::from_fn(|i| layout[i].slot);
     let mut g = [[VecN([0.0; L]); S]; S];
     amplification_lanes_into(method, slots, omega, delta, &mut g)?;
     Ok(g)
 }
 
-/// [`amplification_lanes`] written into `g`: a sweep keeps one `G` per
-/// chunk in place instead of returning it (a 3×3 `G` of 8 lanes is 576
-/// bytes, and each return copied it).
+/// [`amplification_matrices`] with the layout's slots given, written into
+/// `g`: a sweep keeps one `G` per chunk in place instead of returning it (a
+/// 3×3 `G` of 8 lanes is 576 bytes, and each return copied it).
 #[inline(always)]
 pub fn amplification_lanes_into<M: Integrator + ?Sized, const S: usize, const L: usize>(
     method: &M,
@@ -205,7 +189,7 @@ pub fn amplification_lanes_into<M: Integrator + ?Sized, const S: usize, const L:
     Ok(())
 }
 
-/// [`amplification_lanes`] for the `(x, v)` layout ([`crate::method::XV`]),
+/// [`amplification_lanes_into`] for the `(x, v)` layout ([`crate::method::XV`]),
 /// reading the fields directly: with no slot lookup the compiler keeps both
 /// probe states in registers (the slot form left them on the stack and copied
 /// `G` twice per chunk). Bit for bit the same matrices.

@@ -127,7 +127,7 @@ pub fn classify_matrix(g: &Amplification, omega: f64, tol: f64) -> (Class, f64) 
 }
 
 /// The class of [`classify_matrix`] alone, for counting: a 3×3 or 4×4 `G`
-/// that its polynomial decides ([`class_by_polynomial`]) needs no
+/// that its polynomial decides (`class_by_polynomial`) needs no
 /// eigenvalues at all (they are only for ρ).
 #[inline]
 pub fn class_of_matrix(g: &Amplification, omega: f64, tol: f64) -> Class {

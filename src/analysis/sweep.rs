@@ -206,7 +206,7 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ProbeLanes<S, L> fo
 }
 
 /// Walks one row (fixed δ) in chunks of `L` columns, stepping the method on
-/// all `L` lanes at once ([`amplification_lanes`]).
+/// all `L` lanes at once ([`amplification_lanes_into`]).
 #[inline(always)]
 fn for_each_chunk<M, V, const S: usize, const L: usize>(
     method: &M,
