@@ -117,9 +117,9 @@ const SMALL: usize = 4;
 /// backward stable (Moler 1974; Higham, *Accuracy and Stability of Numerical
 /// Algorithms*): the error in `y` is of elimination's order, `cond(m)·ε·|y|`,
 /// which is what `G` needs (its residual can be larger; nothing here uses
-/// it). Its two divisions are independent:
-/// elimination chains three, and that chain was the longest of a
-/// Gauss–Legendre 2 step. Its products of two entries overflow past entries
+/// it). Its two divisions are independent, where elimination chains three
+/// (that chain was the longest of a Gauss–Legendre 2 step). Its products
+/// of two entries overflow past entries
 /// of about 1e154 (Ω ≈ 1e77, far past the 1e8 the commands accept); a zero
 /// determinant leaves infinities or NaN, which the caller reports as a
 /// singular step. Each operation is a loop over the lanes of its own, which
@@ -281,7 +281,8 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
     let (mut xs_stack, mut rhs_stack, mut xs_heap, mut rhs_heap);
     let (xs, rhs): (&mut [V], &mut [V]) = if s <= SMALL {
         // Literal arrays, not `array::from_fn`: its closure stayed a call
-        // out of the sweep's target-feature kernel (a sixth of Gauss–Legendre 2's time).
+        // out of the sweep's target-feature kernel (with those of the Newton
+        // blocks, 28 % of a Gauss–Legendre 2 sweep's samples).
         xs_stack = [zero.clone(), zero.clone(), zero.clone(), zero.clone()];
         rhs_stack = [zero.clone(), zero.clone(), zero.clone(), zero.clone()];
         (&mut xs_stack[..s], &mut rhs_stack[..s])
@@ -318,8 +319,8 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
         if !finite {
             return Err(StepError::Singular);
         }
-        // For a linear force the one iteration is exact: no norms (a fifth
-        // of a Gauss–Legendre 2 sweep's time).
+        // For a linear force the one iteration is exact: no norms (they
+        // were a sixth of a Gauss–Legendre 2 sweep's time).
         let converged = linear || {
             let (mut step, mut size) = (0.0_f64, 0.0_f64);
             for (ki, du) in k.iter().zip(rhs.iter()) {
@@ -421,8 +422,8 @@ impl<V: Vector> NewtonSystem<'_, V> {
     fn solve_two_block<const B: usize>(&self, p: usize, rhs: &mut [V]) {
         let (dt, a, a2s) = (self.dt, self.a, &self.a2s);
         // Loops filling arrays, not nested `array::from_fn` (its closures
-        // stayed calls out of the sweep's target-feature kernel: a quarter of
-        // Gauss–Legendre 2's time), and the coefficients and Jacobians read
+        // stayed calls out of the sweep's target-feature kernel, see
+        // `coupled_stages`), and the coefficients and Jacobians read
         // first, so that the loops over the lanes hold arithmetic only (a
         // load through `a`'s rows or a match on the Jacobians kept them scalar).
         let a2 = [[a2s[0][0], a2s[0][1]], [a2s[1][0], a2s[1][1]]];
