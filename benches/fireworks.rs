@@ -29,7 +29,10 @@ fn particles(n: usize) -> Particles {
 }
 
 /// YARDSTICK, not used by the product: the cheapest update that still reads
-/// and writes every particle's x, v and age (drift, gravity kick, ageing).
+/// and writes every particle's x, v and age (drift, gravity kick, ageing),
+/// all in one pass over memory — ageing in a second pass of its own was
+/// measured slower (one thread: 500 vs 650–700 M/s), and the floor must be the
+/// fastest such pass, since steplab's own ages in the same loop.
 struct Floor<'a> {
     x: &'a mut [[f64; 2]],
     v: &'a mut [[f64; 2]],
@@ -44,7 +47,10 @@ impl steplab::simd::LaneKernel for Floor<'_> {
         let dt = self.dt;
         let kick: [f64; L] = std::array::from_fn(|l| if l % 2 == 1 { -9.81 * dt } else { 0.0 });
         let xs = self.x.as_flattened_mut().chunks_exact_mut(L);
-        for (x, v) in xs.zip(self.v.as_flattened_mut().chunks_exact_mut(L)) {
+        let groups = xs
+            .zip(self.v.as_flattened_mut().chunks_exact_mut(L))
+            .zip(self.age.chunks_exact_mut(L / 2));
+        for ((x, v), age) in groups {
             steplab::simd::keep_lanes_in_registers();
             // Loaded whole into registers (as steplab's kernel does), so the
             // compiler need not fear that x and v overlap.
@@ -56,9 +62,9 @@ impl steplab::simd::LaneKernel for Floor<'_> {
                 vl[l] += kick[l];
             }
             (*x, *v) = (xl, vl);
-        }
-        for a in self.age.iter_mut() {
-            *a += dt;
+            for a in age {
+                *a += dt;
+            }
         }
     }
 }

@@ -217,22 +217,37 @@ impl<M: Integrator> LaneKernel for ParticleChunk<'_, M> {
         let per = L / 2;
         // Rockets have a tenth of the sparks' drag (as `GravityDrag` below).
         let (rocket_c, spark_c) = (0.1 * drag, drag);
+        let g: [f64; L] = std::array::from_fn(|l| GRAVITY[l % 2]);
+        let lane_drag = |rockets: &[bool]| -> [f64; L] {
+            std::array::from_fn(|l| if rockets[l / 2] { rocket_c } else { spark_c })
+        };
+        // Each group's drag is chosen one group ahead. Chosen in its own
+        // group, the choice (byte loads, a blend, a permute) headed every
+        // stage's dependency chain: RK4's particle step was 1.2× slower.
+        let mut rocket_groups = rocket.chunks_exact(per);
+        let mut c_next = rocket_groups.next().map_or([0.0; L], lane_drag);
         let lanes = x.as_flattened_mut().chunks_exact_mut(L);
         let groups = lanes
             .zip(v.as_flattened_mut().chunks_exact_mut(L))
-            .zip(rocket.chunks_exact(per));
-        for ((xs, vs), rockets) in groups {
+            .zip(age.chunks_exact_mut(per));
+        for ((xs, vs), ages) in groups {
             simd::keep_lanes_in_registers();
-            let force = LaneGravityDrag::<L> {
-                g: std::array::from_fn(|l| GRAVITY[l % 2]),
-                c: std::array::from_fn(|l| if rockets[l / 2] { rocket_c } else { spark_c }),
-            };
+            let c = c_next;
+            if let Some(rockets) = rocket_groups.next() {
+                c_next = lane_drag(rockets);
+            }
+            let force = LaneGravityDrag::<L> { g, c };
             let xs: &mut [f64; L] = xs.try_into().expect("chunks of L");
             let vs: &mut [f64; L] = vs.try_into().expect("chunks of L");
             let mut s = State::new(VecN(*xs), VecN(*vs), t);
             method.step(&force, &mut s, dt)?;
             *xs = s.x.0;
             *vs = s.v.0;
+            // Aged here, not in a pass of its own: the age array's traffic
+            // then overlaps the step's arithmetic (RK4 1.2× faster).
+            for a in ages {
+                *a += dt;
+            }
         }
         let whole = x.len() / per * per;
         for i in whole..x.len() {
@@ -241,9 +256,7 @@ impl<M: Integrator> LaneKernel for ParticleChunk<'_, M> {
             method.step(&GravityDrag { g: GRAVITY, c }, &mut s, dt)?;
             x[i] = s.x.0;
             v[i] = s.v.0;
-        }
-        for a in age.iter_mut() {
-            *a += dt;
+            age[i] += dt;
         }
         Ok(())
     }
