@@ -140,7 +140,9 @@ const CHUNK: usize = 4096;
 /// chunks of particles, the step runs on several particles at once — lanes
 /// over the structure of arrays, with the instruction set of [`simd`] — and
 /// on the last few one at a time. Lanes never mix, so every particle's result
-/// is bit for bit its own step on a 2D [`VecN`]. Nothing is allocated.
+/// is bit for bit its own step on a 2D [`VecN`]. Nothing is allocated. Each
+/// particle's age grows by `dt` with its step; on `Err` (a singular implicit
+/// step) the particles are left partly stepped, and the show stops there.
 pub fn step_particles(
     method: &Method,
     p: &mut Particles,
