@@ -246,7 +246,8 @@ impl<M: Integrator> LaneKernel for ParticleChunk<'_, M> {
             *xs = s.x.0;
             *vs = s.v.0;
             // Aged here, not in a pass of its own: the age array's traffic
-            // then overlaps the step's arithmetic (RK4 1.2× faster).
+            // then overlaps the step's arithmetic (RK4 1.1× faster: one thread
+            // 306–337 → 326–360 M/s, 2 threads 639–654 → 683–710).
             for a in ages {
                 *a += dt;
             }
