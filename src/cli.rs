@@ -736,6 +736,9 @@ fn parse_decades(text: &str) -> Result<Decades, String> {
         .split_once(':')
         .ok_or_else(|| format!("'{text}' is not a range: write A:B, e.g. 1e-3:1e-12"))?;
     let (a, b) = (tolerance(a)?, tolerance(b)?);
+    // Rounded to a whole number of decades: the C library's last bit cannot
+    // change it.
+    #[allow(clippy::disallowed_methods)]
     let n = (a.log10() - b.log10()).abs().round() as i32;
     if n > 20 {
         return Err(format!(

@@ -37,6 +37,7 @@ pub mod check;
 #[cfg(feature = "plot")]
 pub mod figure;
 pub mod input;
+pub(crate) mod math;
 pub mod method;
 pub mod model;
 #[cfg(feature = "plot")]

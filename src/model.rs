@@ -408,17 +408,37 @@ impl Force<DVector> for LinearForce {
     }
 }
 
+/// `N` copies of `value`. One function for every array of stages: an
+/// `array::from_fn` closure written in a generic step is a type of its own in
+/// every instance of that step, and each compiles its own copy of the array
+/// machinery.
+#[inline(always)]
+pub(crate) fn filled<V: Clone, const N: usize>(value: &V) -> [V; N] {
+    std::array::from_fn(|_| value.clone())
+}
+
 /// Counts the force evaluations and linear solves a method makes.
 ///
-/// Cost is measured from the step code, not declared beside it.
+/// Cost is measured from the step code, not declared beside it. `F` may be a
+/// trait object (`Counted<dyn Force<V>>`): the scenes step through one, so a
+/// method's step is compiled once per kind of state, not once per force.
+///
+/// ```
+/// use steplab::model::{Counted, Force, LinearForce};
+///
+/// let spring = LinearForce::spring(4.0, 0.0);
+/// let counted = Counted::new(&spring as &dyn Force<f64>);
+/// assert_eq!(counted.accel(&0.5, &0.0, 0.0), -2.0);
+/// assert_eq!(counted.evaluations(), 1);
+/// ```
 #[derive(Debug)]
-pub struct Counted<'a, F> {
+pub struct Counted<'a, F: ?Sized> {
     inner: &'a F,
     evaluations: std::cell::Cell<u64>,
     solves: std::cell::Cell<u64>,
 }
 
-impl<'a, F> Counted<'a, F> {
+impl<'a, F: ?Sized> Counted<'a, F> {
     /// Wraps `inner` with zeroed counters.
     pub fn new(inner: &'a F) -> Self {
         Counted {
@@ -437,7 +457,7 @@ impl<'a, F> Counted<'a, F> {
     }
 }
 
-impl<V, F: Force<V>> Force<V> for Counted<'_, F> {
+impl<V, F: Force<V> + ?Sized> Force<V> for Counted<'_, F> {
     fn accel(&self, x: &V, v: &V, t: f64) -> V {
         self.evaluations.set(self.evaluations.get() + 1);
         self.inner.accel(x, v, t)

@@ -6,9 +6,12 @@
 //! caller of those two, sees a lane.
 //!
 //! The build targets baseline x86-64 (no `-C target-cpu=native`: a binary
-//! must run on any x86-64), so a kernel is compiled for baseline, AVX2 and
-//! AVX-512 instructions, and the widest one the CPU has is picked once, at
-//! run time. Every kernel runs [`LANES`] = 8 lanes on every instruction set
+//! must run on any x86-64), so a kernel is compiled for baseline and AVX2
+//! instructions — and, with the cargo feature `avx512`, for AVX-512 too —
+//! and the widest one the CPU has is picked once, at run time. AVX-512 is a
+//! feature because every copy of a kernel is compiled for every method
+//! family: a third copy costs build time on every machine and pays only on
+//! CPUs that have it (docs/performance.md). Every kernel runs [`LANES`] = 8 lanes on every instruction set
 //! (one AVX-512 register, two AVX2 or four SSE2 registers per lane vector),
 //! not fewer on the narrower ones: with four lanes LLVM compiles the AVX2
 //! and baseline kernels to scalar code, and sixteen spill.
@@ -37,7 +40,8 @@ pub(crate) enum Isa {
     Baseline,
     /// AVX2.
     Avx2,
-    /// AVX-512 (F, VL, DQ).
+    /// AVX-512 (F, VL, DQ); only with the cargo feature `avx512`.
+    #[cfg(feature = "avx512")]
     Avx512,
 }
 
@@ -55,12 +59,14 @@ pub(crate) fn isa() -> Isa {
 
 #[cfg(target_arch = "x86_64")]
 fn detect() -> Isa {
+    #[cfg(feature = "avx512")]
     if is_x86_feature_detected!("avx512f")
         && is_x86_feature_detected!("avx512vl")
         && is_x86_feature_detected!("avx512dq")
     {
-        Isa::Avx512
-    } else if is_x86_feature_detected!("avx2") {
+        return Isa::Avx512;
+    }
+    if is_x86_feature_detected!("avx2") {
         Isa::Avx2
     } else {
         Isa::Baseline
@@ -89,7 +95,7 @@ pub(crate) trait LaneKernel {
 #[inline]
 pub(crate) fn dispatch<K: LaneKernel>(kernel: K) -> K::Output {
     match isa() {
-        #[cfg(target_arch = "x86_64")]
+        #[cfg(all(target_arch = "x86_64", feature = "avx512"))]
         // SAFETY: `isa` returned these only after detecting the features.
         Isa::Avx512 => unsafe { run_avx512(kernel) },
         #[cfg(target_arch = "x86_64")]
@@ -99,7 +105,7 @@ pub(crate) fn dispatch<K: LaneKernel>(kernel: K) -> K::Output {
     }
 }
 
-#[cfg(target_arch = "x86_64")]
+#[cfg(all(target_arch = "x86_64", feature = "avx512"))]
 #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2")]
 fn run_avx512<K: LaneKernel>(kernel: K) -> K::Output {
     kernel.run::<LANES>()

@@ -14,6 +14,7 @@
 //!   root near 1 (the velocity's decay `1 − δ` at small δ) is not spoiled by
 //!   its coalescence with the rigid one.
 
+use crate::math;
 use faer::Mat;
 use num_complex::Complex64;
 
@@ -101,7 +102,7 @@ impl Eig2 {
         if rho.is_finite() || !self.half_trace.is_finite() {
             rho
         } else {
-            self.half_trace.hypot(self.root)
+            math::hypot(self.half_trace, self.root)
         }
     }
 
@@ -142,7 +143,11 @@ pub fn spectral_radius(eigenvalues: &[Complex64]) -> f64 {
 #[inline]
 fn modulus(l: &Complex64) -> f64 {
     let sq = l.norm_sqr();
-    if sq.is_finite() { sq.sqrt() } else { l.norm() }
+    if sq.is_finite() {
+        sq.sqrt()
+    } else {
+        math::norm(l)
+    }
 }
 
 /// Eigenvalues closer than `CLUSTER_FACTOR·ε^{1/k}·scale` form a cluster (see the module docs).
@@ -156,13 +161,13 @@ pub fn merge_clusters(eigenvalues: &mut [Complex64], scale: f64) {
     let n = eigenvalues.len();
     let mut merged = vec![false; n];
     for k in (2..=n).rev() {
-        let radius = CLUSTER_FACTOR * f64::EPSILON.powf(1.0 / k as f64) * scale;
+        let radius = CLUSTER_FACTOR * math::powf(f64::EPSILON, 1.0 / k as f64) * scale;
         for i in 0..n {
             if merged[i] {
                 continue;
             }
             let members: Vec<usize> = (0..n)
-                .filter(|&j| !merged[j] && (eigenvalues[j] - eigenvalues[i]).norm() <= radius)
+                .filter(|&j| !merged[j] && math::norm(eigenvalues[j] - eigenvalues[i]) <= radius)
                 .collect();
             if members.len() >= k {
                 let mean = members.iter().map(|&j| eigenvalues[j]).sum::<Complex64>()
@@ -382,12 +387,12 @@ pub fn deflated_roots(g: &Amplification) -> Vec<(Complex64, f64)> {
         .iter()
         .enumerate()
         .map(|(i, &l)| {
-            let powers: f64 = (0..m).map(|k| l.norm().powi(k as i32)).sum();
+            let powers: f64 = (0..m).map(|k| math::norm(l).powi(k as i32)).sum();
             let derivative: f64 = roots
                 .iter()
                 .enumerate()
                 .filter(|(j, _)| *j != i)
-                .map(|(_, r)| (l - r).norm())
+                .map(|(_, r)| math::norm(l - r))
                 .product();
             (l, size * powers / derivative.max(f64::MIN_POSITIVE))
         })

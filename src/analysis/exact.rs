@@ -1,6 +1,7 @@
 //! The exact solution of the linear test equation, for comparison.
 
 use super::linearise::{Mat2, amplification_matrix};
+use crate::math;
 use crate::method::{Integrator, XV};
 use crate::model::{LinearForce, StepError};
 
@@ -24,8 +25,8 @@ pub fn exact_propagator(omega: f64, delta: f64) -> Mat2 {
         let q = q2.sqrt();
         let r = 0.5 * delta + q;
         let w2 = omega * omega;
-        let slow = (-w2 / r).exp();
-        let fast = (s - q).exp();
+        let slow = math::exp(-w2 / r);
+        let fast = math::exp(s - q);
         let es = 0.5 * (slow - fast) / q;
         return [
             [0.5 * (slow * r - fast * w2 / r) / q, es],
@@ -34,14 +35,14 @@ pub fn exact_propagator(omega: f64, delta: f64) -> Mat2 {
     }
     let (c, sq) = if q2 > 0.0 {
         let q = q2.sqrt();
-        (q.cosh(), q.sinh() / q)
+        (math::cosh(q), math::sinh(q) / q)
     } else if q2 < 0.0 {
         let p = (-q2).sqrt();
-        (p.cos(), p.sin() / p)
+        (math::cos(p), math::sin(p) / p)
     } else {
         (1.0, 1.0)
     };
-    let e = s.exp();
+    let e = math::exp(s);
     // M − s·I = [[−s, 1], [−Ω², −δ − s]] = [[δ/2, 1], [−Ω², −δ/2]].
     [
         [e * (c + sq * 0.5 * delta), e * sq],

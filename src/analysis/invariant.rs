@@ -1,6 +1,7 @@
 //! Conserved quadratic forms of a linear step (a "modified energy").
 
 use super::linearise::{Mat2, amplification_matrix_n};
+use crate::math;
 use crate::method::{Integrator, State};
 use crate::model::LinearForce;
 
@@ -85,7 +86,7 @@ pub fn energy_error_bounds(q: &Mat2, e: &Mat2, q0: [f64; 2]) -> (f64, f64) {
     let m12 = a0[0] * inv[1][0] + a0[1] * inv[1][1];
     let m22 = a1[0] * inv[1][0] + a1[1] * inv[1][1];
     let mean = 0.5 * (m11 + m22);
-    let spread = (0.5 * (m11 - m22)).hypot(m12);
+    let spread = math::hypot(0.5 * (m11 - m22), m12);
     let c = form(q, q0) / form(e, q0);
     (c * (mean - spread) - 1.0, c * (mean + spread) - 1.0)
 }

@@ -20,6 +20,7 @@
 
 use super::linearise::amplification_matrix;
 use super::spectrum::spectral_radius_at;
+use crate::math;
 use crate::method::Integrator;
 
 /// True when the method's step on `q' = Aq` is a function of `A`: `G`
@@ -85,6 +86,6 @@ pub fn is_first_order<M: Integrator + ?Sized>(method: &M) -> bool {
 /// assert!((r - 0.5f64.hypot(0.5)).abs() < 1e-15);
 /// ```
 pub fn stability_modulus<M: Integrator + ?Sized>(method: &M, re: f64, im: f64) -> Option<f64> {
-    let rho = spectral_radius_at(method, re.hypot(im), -2.0 * re);
+    let rho = spectral_radius_at(method, math::hypot(re, im), -2.0 * re);
     rho.is_finite().then_some(rho)
 }

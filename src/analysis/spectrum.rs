@@ -1,5 +1,6 @@
 //! Everything one point `(Ω, δ)` of the plane says about a method.
 
+use crate::math;
 use num_complex::Complex64;
 use serde::Serialize;
 
@@ -116,7 +117,7 @@ impl Class {
 pub fn classify(g: &Amplification, omega: f64, tol: f64) -> Class {
     if omega == 0.0 {
         let roots = deflated_roots(g);
-        let stable = roots.iter().all(|(l, e)| l.norm() <= 1.0 + tol + e);
+        let stable = roots.iter().all(|(l, e)| math::norm(l) <= 1.0 + tol + e);
         let monotone = roots
             .iter()
             .all(|(l, e)| l.im.abs() <= tol + e && l.re >= -(tol + e));
@@ -152,7 +153,7 @@ pub(crate) fn deciding_spectral_radius(g: &Amplification, omega: f64) -> f64 {
     if omega == 0.0 {
         return deflated_roots(g)
             .iter()
-            .fold(1.0_f64, |r, (l, _)| r.max(l.norm()));
+            .fold(1.0_f64, |r, (l, _)| r.max(math::norm(l)));
     }
     match g.mat2() {
         Some(m) => Eig2::new(&m).spectral_radius(),
@@ -175,7 +176,10 @@ pub fn deciding_eigenvalues(g: &Amplification, omega: f64) -> Vec<Complex64> {
 pub fn exact_eigenvalues(omega: f64, delta: f64) -> [Complex64; 2] {
     let root = Complex64::new(0.25 * delta * delta - omega * omega, 0.0).sqrt();
     let half = Complex64::new(-0.5 * delta, 0.0);
-    let (a, b) = ((half + root).exp(), (half - root).exp());
+    let (a, b) = (
+        math::exp_complex(half + root),
+        math::exp_complex(half - root),
+    );
     if a.im >= b.im { [a, b] } else { [b, a] }
 }
 
@@ -200,7 +204,8 @@ pub fn principal_pair(
             if i == j {
                 continue;
             }
-            let cost = (eigenvalues[i] - exact[0]).norm() + (eigenvalues[j] - exact[1]).norm();
+            let cost =
+                math::norm(eigenvalues[i] - exact[0]) + math::norm(eigenvalues[j] - exact[1]);
             if cost < best.0 {
                 best = (cost, i, j);
             }
@@ -285,7 +290,7 @@ impl Spectrum {
 #[inline]
 pub fn complex_pair(eigenvalues: &[Complex64; 2]) -> Option<(f64, f64)> {
     let l = eigenvalues[0];
-    (l.im != 0.0).then(|| (l.norm(), l.im.abs().atan2(l.re)))
+    (l.im != 0.0).then(|| (math::norm(l), math::atan2(l.im.abs(), l.re)))
 }
 
 /// Period error `Ω_d/θ − 1` and damping ratio `−ln ρ/θ` from a complex pair.
@@ -300,7 +305,7 @@ pub fn period_and_damping(
         Some((rho, theta)) => {
             let damped_sq = omega * omega - 0.25 * delta * delta;
             let period = (damped_sq > 0.0).then(|| damped_sq.sqrt() / theta - 1.0);
-            (period, Some(-rho.ln() / theta))
+            (period, Some(-math::ln(rho) / theta))
         }
     }
 }
@@ -388,7 +393,7 @@ pub fn velocity_decay<M: Integrator + ?Sized>(method: &M, delta: f64) -> f64 {
         };
         roots
             .into_iter()
-            .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+            .max_by(|a, b| math::norm(a).total_cmp(&math::norm(b)))
             .map_or(f64::NAN, |l| l.re)
     })
 }

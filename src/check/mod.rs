@@ -44,6 +44,7 @@ pub use declared::{
 };
 pub use spec::{Spec, SpecFileError, parse_spec};
 
+use crate::math;
 use serde::Serialize;
 
 use crate::analysis::{
@@ -305,7 +306,7 @@ pub fn area_defect<M: Integrator + ?Sized>(method: &M, max: f64) -> f64 {
     let (lo, hi) = (1e-3_f64, max.max(1e-3));
     (0..AREA_SAMPLES)
         .map(|i| {
-            let omega = lo * (hi / lo).powf(i as f64 / (AREA_SAMPLES - 1) as f64);
+            let omega = lo * math::powf(hi / lo, i as f64 / (AREA_SAMPLES - 1) as f64);
             match one_step_map(method, omega, 0.0) {
                 Ok(g) => {
                     let scale = (g[0][0] * g[1][1]).abs() + (g[0][1] * g[1][0]).abs();
@@ -325,7 +326,7 @@ pub fn unconditionally_stable<M: Integrator + ?Sized>(method: &M, tol: f64) -> (
     let (lo, hi) = (1e-4_f64, 1e8_f64);
     (0..UNCONDITIONAL_SAMPLES)
         .flat_map(|i| {
-            let s = lo * (hi / lo).powf(i as f64 / (UNCONDITIONAL_SAMPLES - 1) as f64);
+            let s = lo * math::powf(hi / lo, i as f64 / (UNCONDITIONAL_SAMPLES - 1) as f64);
             [(s, 0.0), (0.0, s)]
         })
         .map(

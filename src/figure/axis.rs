@@ -1,5 +1,6 @@
 //! Axis ranges from the data, and tick positions with labels that are short,
 //! distinct and exact (computed from integers, never by accumulating a step).
+use crate::math;
 
 /// How values map onto an axis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -15,7 +16,7 @@ impl Scale {
     pub(crate) fn coordinate(self, v: f64) -> f64 {
         match self {
             Scale::Linear => v,
-            Scale::Log if v > 0.0 => v.log10(),
+            Scale::Log if v > 0.0 => math::log10(v),
             Scale::Log => f64::NAN,
         }
     }
@@ -71,8 +72,8 @@ pub(crate) fn range_of(
             (min.unwrap_or(lo - pad), max.unwrap_or(hi + pad))
         }
         Scale::Log => {
-            let lo = min.unwrap_or_else(|| 10f64.powf(lo.log10().floor()));
-            let hi = max.unwrap_or_else(|| 10f64.powf(hi.log10().ceil()));
+            let lo = min.unwrap_or_else(|| math::powf(10f64, math::log10(lo).floor()));
+            let hi = max.unwrap_or_else(|| math::powf(10f64, math::log10(hi).ceil()));
             if hi > lo {
                 (lo, hi)
             } else {
@@ -119,7 +120,7 @@ pub fn ticks(lo: f64, hi: f64, scale: Scale, target: usize) -> (Vec<Tick>, Vec<f
     match scale {
         Scale::Linear => (linear_ticks(lo, hi, target), Vec::new()),
         Scale::Log => {
-            let (dlo, dhi) = (lo.log10(), hi.log10());
+            let (dlo, dhi) = (math::log10(lo), math::log10(hi));
             let first = (dlo - 1e-9).ceil() as i32;
             let last = (dhi + 1e-9).floor() as i32;
             if last - first < 1 {
@@ -168,7 +169,7 @@ pub fn ticks(lo: f64, hi: f64, scale: Scale, target: usize) -> (Vec<Tick>, Vec<f
 /// labelled from `n` and `e` (exact decimals, no round-off).
 fn linear_ticks(lo: f64, hi: f64, target: usize) -> Vec<Tick> {
     let raw = (hi - lo) / target as f64;
-    let e = raw.log10().floor() as i32;
+    let e = math::log10(raw).floor() as i32;
     // The step is `mantissa · 10^(e − 1)`, with the mantissa an integer.
     let mantissa = [10i64, 20, 25, 50, 100]
         .into_iter()

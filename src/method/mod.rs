@@ -131,7 +131,7 @@ pub struct State<V> {
 impl<V: Vector> State<V> {
     /// A state with no cached acceleration and nothing carried.
     pub fn new(x: V, v: V, t: f64) -> Self {
-        let carried = std::array::from_fn(|_| x.zeros_like());
+        let carried = crate::model::filled(&x.zeros_like());
         State {
             x,
             v,

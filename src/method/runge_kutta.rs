@@ -11,7 +11,7 @@
 use super::newton::{ImplicitStage, coupled_stages};
 use super::trees;
 use super::{Integrator, MethodInfo, Solve, State};
-use crate::model::{Force, StepError, Vector};
+use crate::model::{Force, StepError, Vector, filled};
 
 /// An explicit Runge–Kutta method with `S` stages, given by its Butcher tableau.
 ///
@@ -182,8 +182,9 @@ impl<const S: usize> ExplicitRk<S> {
     ) -> Result<(), StepError> {
         const { assert!(S <= 7, "the stages are unrolled up to seven") };
         // k_i = (kx_i, kv_i) = (v_i, a(x_i, v_i)).
-        let mut kx: [V; S] = std::array::from_fn(|_| state.x.zeros_like());
-        let mut kv: [V; S] = std::array::from_fn(|_| state.x.zeros_like());
+        let zero = state.x.zeros_like();
+        let mut kx: [V; S] = filled(&zero);
+        let mut kv: [V; S] = filled(&zero);
         let fsal = self.is_fsal();
         // Unrolled (stage `i` written out for each constant `i`), so that the
         // built-in tableaux' coefficients are constants in the compiled step:
@@ -625,8 +626,8 @@ impl Tableau {
         let zero = state.x.zeros_like();
         let (mut kx_stack, mut kv_stack, mut kx_heap, mut kv_heap);
         let (kx, kv): (&mut [V], &mut [V]) = if s <= STACK_STAGES {
-            kx_stack = std::array::from_fn::<V, STACK_STAGES, _>(|_| zero.clone());
-            kv_stack = std::array::from_fn::<V, STACK_STAGES, _>(|_| zero.clone());
+            kx_stack = filled::<V, STACK_STAGES>(&zero);
+            kv_stack = filled::<V, STACK_STAGES>(&zero);
             (&mut kx_stack[..s], &mut kv_stack[..s])
         } else {
             kx_heap = vec![zero.clone(); s];

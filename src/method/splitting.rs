@@ -26,6 +26,7 @@
 //! kick (first-same-as-last): velocity Verlet then costs one evaluation per step.
 
 use super::{Integrator, MethodInfo, Solve, State};
+use crate::math;
 use crate::model::{Force, StepError, Vector};
 
 /// A splitting method by its drift and kick coefficients.
@@ -115,7 +116,7 @@ impl Splitting {
 
     /// Forest–Ruth (1990) in position form: θ = 1/(2 − 2^{1/3}), three evaluations.
     pub fn forest_ruth() -> Self {
-        let theta = 1.0 / (2.0 - 2f64.cbrt());
+        let theta = 1.0 / (2.0 - math::cbrt(2f64));
         Self::named(
             "forest-ruth",
             "Forest–Ruth fourth-order composition, position form (three evaluations)",
@@ -133,7 +134,7 @@ impl Splitting {
     /// Yoshida's (1990) triple jump: velocity Verlet steps of `w₁Δt, w₀Δt, w₁Δt`
     /// with `w₁ = 1/(2 − 2^{1/3})`, `w₀ = 1 − 2w₁`.
     pub fn yoshida4() -> Self {
-        let w1 = 1.0 / (2.0 - 2f64.cbrt());
+        let w1 = 1.0 / (2.0 - math::cbrt(2f64));
         let w0 = 1.0 - 2.0 * w1;
         Self::named(
             "yoshida4",

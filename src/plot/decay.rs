@@ -2,6 +2,7 @@
 //! velocity by `r(δ)`, `δ = Δt·D` (the exact factor is `e^(−δ)`); the decay
 //! is stable while `|r| ≤ 1` and monotone while `0 ≤ r ≤ 1`.
 
+use crate::math;
 use rayon::prelude::*;
 
 use super::series::{
@@ -115,7 +116,7 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
         (lo.min(r), hi.max(r))
     });
     let y = Axis::linear("r(δ)").range(lo.clamp(-R_SHOWN, -1.05), top.clamp(1.05, R_SHOWN));
-    let exact: Vec<(f64, f64)> = deltas.iter().map(|&d| (d, (-d).exp())).collect();
+    let exact: Vec<(f64, f64)> = deltas.iter().map(|&d| (d, math::exp(-d))).collect();
     let panel = Panel::chart(Axis::linear("δ = Δt·D").range(0.0, hi), y)
         .with(Layer::Band {
             x: None,

@@ -4,6 +4,7 @@
 //! A linear step maps a polygon to a polygon, so the two agree exactly: a
 //! method preserves phase-space area exactly when `det G = 1`.
 
+use crate::math;
 use rayon::prelude::*;
 
 use super::series::{method_series, short};
@@ -69,7 +70,10 @@ pub fn ensemble<M: Integrator + ?Sized>(
     let mut states: Vec<_> = (0..POINTS)
         .map(|i| {
             let a = std::f64::consts::TAU * i as f64 / POINTS as f64;
-            let (x, v) = (CENTRE.0 + RADIUS * a.cos(), CENTRE.1 + RADIUS * a.sin());
+            let (x, v) = (
+                CENTRE.0 + RADIUS * math::cos(a),
+                CENTRE.1 + RADIUS * math::sin(a),
+            );
             method.start(&force, x, v, 0.0, dt)
         })
         .collect();
@@ -184,7 +188,7 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
     let orbit: Vec<(f64, f64)> = (0..=200)
         .map(|i| {
             let a = std::f64::consts::TAU * i as f64 / 200.0;
-            (a.cos(), -a.sin())
+            (math::cos(a), -math::sin(a))
         })
         .collect();
     let orbit_stroke = Stroke {

@@ -2,6 +2,7 @@
 //! first-order methods in the complex plane, equal scale, and their order
 //! stars `{z : |R(z)| > |e^z|}` (Wanner, Hairer and Nørsett 1978).
 
+use crate::math;
 use rayon::prelude::*;
 
 use super::contour::boundary;
@@ -143,13 +144,13 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
                 let star: Vec<u8> = window
                     .nodes()
                     .zip(r)
-                    .map(|((re, _), r)| u8::from(!(r.is_finite() && *r <= re.exp())))
+                    .map(|((re, _), r)| u8::from(!(r.is_finite() && *r <= math::exp(re))))
                     .collect();
                 let (x, y) = axes();
                 let star_field: Vec<f64> = window
                     .nodes()
                     .zip(r)
-                    .map(|((re, _), r)| re.exp() - r)
+                    .map(|((re, _), r)| math::exp(re) - r)
                     .collect();
                 let mut panel = Panel::chart(x, y)
                     .equal_scale()

@@ -4,6 +4,7 @@
 
 use crate::analysis::Limit;
 use crate::figure::{Dash, Ink, Layer, Legend, Marker, Shape, Stroke, Swatch};
+use crate::math;
 use crate::method::Method;
 
 /// The series index of each of `methods` (its colour, and in print its dash):
@@ -188,7 +189,7 @@ pub(crate) fn samples(lo: f64, hi: f64, count: usize, log: bool) -> Vec<f64> {
         .map(|i| {
             let f = i as f64 / count as f64;
             if log {
-                lo * (hi / lo).powf(f)
+                lo * math::powf(hi / lo, f)
             } else {
                 lo + (hi - lo) * f
             }
@@ -276,7 +277,7 @@ pub(crate) fn short(x: f64, digits: usize) -> String {
     if x == 0.0 || !x.is_finite() {
         return format!("{x}");
     }
-    let magnitude = x.abs().log10().floor() as i32;
+    let magnitude = math::log10(x.abs()).floor() as i32;
     if !(-4..6).contains(&magnitude) {
         let s = format!("{:.*e}", digits.saturating_sub(1), x);
         let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));

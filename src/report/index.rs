@@ -2,6 +2,7 @@
 //! equations per method with the measured figure behind each verdict, and
 //! every figure with its caption.
 
+use crate::math;
 use std::fmt::Write;
 
 use super::{Context, Figure};
@@ -39,7 +40,7 @@ fn constant_acceleration(method: &Method) -> String {
     } else {
         format!(
             "order {:.2} (error {coarse:.4} at Δt = 0.1)",
-            (coarse / fine).log2()
+            math::log2(coarse / fine)
         )
     }
 }

@@ -12,6 +12,7 @@
 //! norm): accepted when `err ≤ 1`, retried smaller otherwise. The next step
 //! comes from Gustafsson's PI controller ([`PiController`]).
 
+use crate::math;
 use std::fmt;
 use std::time::Instant;
 
@@ -20,7 +21,7 @@ use serde::Serialize;
 use super::trajectory::Sampler;
 use super::{Run, RunCounts, Scene, Watch};
 use crate::method::{Integrator, State};
-use crate::model::{Counted, Force, Vector};
+use crate::model::{Force, Vector};
 
 /// The default largest number of attempted steps (accepted and rejected) of an adaptive run.
 pub const MAX_STEPS: usize = 1_000_000;
@@ -242,8 +243,8 @@ impl PiController {
     #[inline]
     pub fn judge(&mut self, dt: f64, err: f64) -> (bool, f64) {
         if err <= 1.0 {
-            let ln_err = err.ln();
-            let pi = Self::SAFETY * ((0.4 * self.ln_err_prev - 0.7 * ln_err) / self.k).exp();
+            let ln_err = math::ln(err);
+            let pi = Self::SAFETY * math::exp((0.4 * self.ln_err_prev - 0.7 * ln_err) / self.k);
             let mut factor = pi.clamp(Self::MIN_FACTOR, Self::MAX_FACTOR);
             if self.rejected_last {
                 factor = factor.min(1.0);
@@ -254,7 +255,7 @@ impl PiController {
         } else {
             // NaN and ∞ (an overflowing or failed step) shrink the most.
             let factor = if err.is_finite() {
-                (Self::SAFETY * err.powf(-1.0 / self.k)).clamp(Self::MIN_FACTOR, 1.0)
+                (Self::SAFETY * math::powf(err, -1.0 / self.k)).clamp(Self::MIN_FACTOR, 1.0)
             } else {
                 Self::MIN_FACTOR
             };
@@ -327,7 +328,7 @@ fn starting_step<V: Vector, F: Force<V>>(
     let h1 = if d1.max(d2) <= 1e-15 {
         (h0 * 1e-3).max(1e-6)
     } else {
-        (0.01 / d1.max(d2)).powf(1.0 / k)
+        math::powf(0.01 / d1.max(d2), 1.0 / k)
     };
     state.accel = Some(a0);
     (100.0 * h0).min(h1).min(most)
@@ -447,7 +448,9 @@ pub(super) fn run_watched<S: Scene, M: Integrator>(
     sampler: Option<Sampler<'_>>,
 ) -> Result<(Run, Vec<StepRecord>), AdaptiveError> {
     let o = o.validated()?;
-    let counted = Counted::new(scene.force());
+    let counted = super::counted_force(scene);
+    // Observation is bookkeeping, not the method's work: counted apart.
+    let observer = super::counted_force(scene);
     let start = Instant::now();
     let (x0, v0) = scene.initial();
     let mut watch = Watch::new(scene, &x0, &v0, sampler);
@@ -460,8 +463,7 @@ pub(super) fn run_watched<S: Scene, M: Integrator>(
         &o,
         &mut |r| history.push(r),
         &mut |state| {
-            // Observation is bookkeeping, not the method's work: not counted.
-            observed = method.observe(scene.force(), state, 0.0);
+            observed = method.observe(&observer, state, 0.0);
             watch.observe(state.t, &observed.0, &observed.1)
         },
     )?;
@@ -497,17 +499,18 @@ pub(super) fn run_watched<S: Scene, M: Integrator>(
     Ok((watch.finish(method.info().name, observed, counts), history))
 }
 
-/// The wall time of an adaptive run alone: no observation, no history, no
-/// counting (what a work–precision study times).
+/// The wall time of an adaptive run alone: no observation, no history (what a
+/// work–precision study times).
 pub fn time_adaptive<S: Scene, M: Integrator>(
     scene: &S,
     method: &M,
     o: &AdaptiveOptions,
 ) -> Result<f64, AdaptiveError> {
     let o = o.validated()?;
+    let force = super::counted_force(scene);
     let start = Instant::now();
     let outcome = drive(
-        scene.force(),
+        &force,
         method,
         scene.initial(),
         &o,

@@ -1,5 +1,6 @@
 //! The scenes the command line knows, by name, with their defaults.
 
+use crate::math;
 use std::fmt;
 
 use super::{AdaptiveError, AdaptiveOptions, SampledError, Sampling, StepRecord};
@@ -96,7 +97,7 @@ impl BuiltinScene {
             BuiltinScene::Chain(c) => {
                 let lowest = 2.0
                     * c.force.k.sqrt()
-                    * (std::f64::consts::PI / (2.0 * (c.n as f64 + 1.0))).sin();
+                    * math::sin(std::f64::consts::PI / (2.0 * (c.n as f64 + 1.0)));
                 std::f64::consts::TAU / lowest
             }
             BuiltinScene::Pendulum(p) => p.period().unwrap_or(std::f64::consts::TAU / p.omega0()),

@@ -1,5 +1,6 @@
 //! N particles joined by springs between fixed ends, optional damping.
 
+use crate::math;
 use faer::Mat;
 use faer::linalg::solvers::Solve;
 
@@ -18,7 +19,7 @@ pub struct ChainForce {
 impl ChainForce {
     /// The highest mode's angular frequency, `ω_max = 2√k·sin(Nπ/(2(N+1)))`.
     pub fn highest_mode(&self, n: usize) -> f64 {
-        2.0 * self.k.sqrt() * (n as f64 * std::f64::consts::PI / (2.0 * (n as f64 + 1.0))).sin()
+        2.0 * self.k.sqrt() * math::sin(n as f64 * std::f64::consts::PI / (2.0 * (n as f64 + 1.0)))
     }
 }
 
@@ -145,7 +146,7 @@ impl Scene for Chain {
     fn initial(&self) -> (DVector, DVector) {
         let n = self.n as f64;
         let mode =
-            |m: f64, i: usize| (m * (i as f64 + 1.0) * std::f64::consts::PI / (n + 1.0)).sin();
+            |m: f64, i: usize| math::sin(m * (i as f64 + 1.0) * std::f64::consts::PI / (n + 1.0));
         (
             DVector(
                 (0..self.n)

@@ -8,6 +8,7 @@
 //! Everything here is computed from the arithmetic–geometric mean of 1 and
 //! `k'`, without a subtraction that cancels.
 
+use crate::math;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// Steps the AGM may take: from `k' = 10⁻³⁰⁰` it takes 14 to reach `c_n ≤ ε·a_n`.
@@ -142,12 +143,12 @@ impl Modulus {
     /// At `k = 1` (`k' = 0`): `tanh u`, `sech u`, `sech u`, `gd u` (DLMF 22.5.ii).
     pub fn jacobi(&self, u: f64) -> Jacobi {
         if self.kc == 0.0 {
-            let sech = 1.0 / u.cosh();
+            let sech = 1.0 / math::cosh(u);
             return Jacobi {
-                sn: u.tanh(),
+                sn: math::tanh(u),
                 cn: sech,
                 dn: sech,
-                am: u.sinh().atan(),
+                am: math::atan(math::sinh(u)),
             };
         }
         let big_k = self.big_k;
@@ -166,7 +167,7 @@ impl Modulus {
             (c / d, self.kc * s / d, self.kc / d)
         };
         // am(w) ∈ [0, π/2] on [0, K]; am(2K − w) = π − am(w).
-        let am_w = sn.atan2(cn);
+        let am_w = math::atan2(sn, cn);
         let (cn, am) = if upper { (-cn, PI - am_w) } else { (cn, am_w) };
         let sign = if r < 0.0 { -1.0 } else { 1.0 };
         Jacobi {
@@ -187,8 +188,8 @@ impl Modulus {
     /// it, `cn ← cn·dn/D` adds it back).
     fn landen(&self, w: f64) -> (f64, f64, f64) {
         let x = self.a[self.n] * w;
-        let (mut sn, mut cn) = x.sin_cos();
-        let half = (0.5 * x).sin();
+        let (mut sn, mut cn) = math::sin_cos(x);
+        let half = math::sin(0.5 * x);
         let mut one_minus_cn = 2.0 * half * half;
         let (mut dn, mut one_minus_dn) = (1.0, 0.0);
         for j in (1..=self.n).rev() {

@@ -312,6 +312,15 @@ struct RunCounts {
     step_control: Option<StepControl>,
 }
 
+/// The scene's force behind a trait object, with counters: every run steps
+/// through one, so that a method's step is compiled once per kind of state
+/// (`f64`, [`Vec2`], [`DVector`](crate::model::DVector)) rather than once per
+/// scene and again per counted or uncounted force. One virtual call per force
+/// evaluation is small beside the evaluation itself.
+pub(crate) fn counted_force<S: Scene>(scene: &S) -> Counted<'_, dyn Force<S::V> + '_> {
+    Counted::new(scene.force() as &dyn Force<S::V>)
+}
+
 /// Runs `steps` steps of `dt`, observing after every step.
 pub fn run<S: Scene, M: Integrator>(scene: &S, method: &M, dt: f64, steps: usize) -> Run {
     run_with_progress(scene, method, dt, steps, &|_| {})
@@ -341,7 +350,9 @@ fn run_fixed<S: Scene, M: Integrator>(
     progress: &dyn Fn(usize),
     sampler: Option<Sampler<'_>>,
 ) -> Run {
-    let counted = Counted::new(scene.force());
+    let counted = counted_force(scene);
+    // Observation is bookkeeping, not the method's work: counted apart.
+    let observer = counted_force(scene);
     let start = Instant::now();
     let (x0, v0) = scene.initial();
     let mut watch = Watch::new(scene, &x0, &v0, sampler);
@@ -357,8 +368,7 @@ fn run_fixed<S: Scene, M: Integrator>(
         if n % PROGRESS_STRIDE == 0 {
             progress(n);
         }
-        // Observation is bookkeeping, not the method's work: not counted.
-        observed = method.observe(scene.force(), &state, dt);
+        observed = method.observe(&observer, &state, dt);
         if !watch.observe(n as f64 * dt, &observed.0, &observed.1) {
             break;
         }
@@ -382,12 +392,12 @@ fn run_fixed<S: Scene, M: Integrator>(
 /// The wall time of `steps` steps of `dt` alone: no observation, no exact
 /// solution, no energy (what a work–precision study times).
 pub fn time_fixed<S: Scene, M: Integrator>(scene: &S, method: &M, dt: f64, steps: usize) -> f64 {
-    let force = scene.force();
+    let force = counted_force(scene);
     let start = Instant::now();
     let (x0, v0) = scene.initial();
-    let mut state = method.start(force, x0, v0, 0.0, dt);
+    let mut state = method.start(&force, x0, v0, 0.0, dt);
     for _ in 0..steps {
-        if method.step(force, &mut state, dt).is_err() {
+        if method.step(&force, &mut state, dt).is_err() {
             break;
         }
     }

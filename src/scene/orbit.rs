@@ -1,6 +1,7 @@
 //! The notes' example: a planet around a fixed sun at the origin, full
 //! inverse-square gravity, in 2D. Exact solution through Kepler's equation.
 
+use crate::math;
 use faer::Mat;
 
 use super::Scene;
@@ -90,7 +91,7 @@ impl Orbit {
         let m = mean_anomaly.rem_euclid(std::f64::consts::TAU);
         let mut big_e = if e > 0.8 { std::f64::consts::PI } else { m };
         for _ in 0..50 {
-            let step = (big_e - e * big_e.sin() - m) / (1.0 - e * big_e.cos());
+            let step = (big_e - e * math::sin(big_e) - m) / (1.0 - e * math::cos(big_e));
             big_e -= step;
             if step.abs() < 1e-15 {
                 break;
@@ -124,14 +125,14 @@ impl Scene for Orbit {
     fn exact(&self, t: f64) -> Option<(Vec2, Vec2)> {
         let e = self.eccentricity;
         let big_e = self.eccentric_anomaly(t);
-        let (s, c) = big_e.sin_cos();
+        let (s, c) = math::sin_cos(big_e);
         let b = (1.0 - e * e).sqrt();
         let rate = 1.0 / (1.0 - e * c);
         Some((Vec2([c - e, b * s]), Vec2([-rate * s, rate * b * c])))
     }
     /// `H = |v|²/2 − 1/|x|`.
     fn energy(&self, x: &Vec2, v: &Vec2) -> Option<f64> {
-        let r = x.0[0].hypot(x.0[1]);
+        let r = math::hypot(x.0[0], x.0[1]);
         Some(0.5 * (v.0[0] * v.0[0] + v.0[1] * v.0[1]) - 1.0 / r)
     }
     /// `L = x·v_y − y·v_x`.

@@ -3,6 +3,7 @@
 //! to draw beside steplab's own in a work–precision chart.
 
 use super::WorkPoint;
+use crate::math;
 
 /// The columns of a peer file, in order.
 pub const PEER_COLUMNS: [&str; 12] = [
@@ -201,8 +202,8 @@ pub fn cost_at_error(points: &[(f64, f64)], error: f64) -> Option<f64> {
             let f = if w[1].1 == w[0].1 {
                 0.0
             } else {
-                (error.ln() - w[0].1.ln()) / (w[1].1.ln() - w[0].1.ln())
+                (math::ln(error) - math::ln(w[0].1)) / (math::ln(w[1].1) - math::ln(w[0].1))
             };
-            (w[0].0.ln() + f * (w[1].0.ln() - w[0].0.ln())).exp()
+            math::exp(math::ln(w[0].0) + f * (math::ln(w[1].0) - math::ln(w[0].0)))
         })
 }

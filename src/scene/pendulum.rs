@@ -3,6 +3,7 @@
 //! swinging (libration), going over the top (rotation), and on the separatrix
 //! between them.
 
+use crate::math;
 use std::f64::consts::{PI, TAU};
 
 use faer::Mat;
@@ -21,7 +22,7 @@ pub struct PendulumForce {
 impl Force<f64> for PendulumForce {
     #[inline]
     fn accel(&self, x: &f64, _v: &f64, _t: f64) -> f64 {
-        -self.omega0_squared * x.sin()
+        -self.omega0_squared * math::sin(*x)
     }
     /// `∂a/∂θ = −ω₀²·cos θ`, `∂a/∂θ' = 0`: `(1 + cx·ω₀²·cos θ)·y = r`, singular
     /// where `cx·ω₀²·cos θ = −1` (possible past `|θ| = π/2`).
@@ -35,7 +36,7 @@ impl Force<f64> for PendulumForce {
         _cv: f64,
         r: &f64,
     ) -> Result<f64, StepError> {
-        let m = 1.0 + cx * self.omega0_squared * x.cos();
+        let m = 1.0 + cx * self.omega0_squared * math::cos(*x);
         if m == 0.0 || !m.is_finite() {
             return Err(StepError::Singular);
         }
@@ -46,7 +47,7 @@ impl Force<f64> for PendulumForce {
         Some((Mat::from_fn(1, 1, |_, _| ax), Mat::from_fn(1, 1, |_, _| av)))
     }
     fn diagonal_jacobians(&self, x: &f64, _v: &f64, _t: f64) -> Option<(f64, f64)> {
-        Some((-self.omega0_squared * x.cos(), 0.0))
+        Some((-self.omega0_squared * math::cos(*x), 0.0))
     }
     fn is_velocity_free(&self) -> bool {
         true
@@ -138,9 +139,9 @@ impl Pendulum {
             (theta0 - n * TAU, n * TAU)
         };
         // |reduced/2| ≤ π/2: c ≥ 0.
-        let (s, c) = (0.5 * reduced).sin_cos();
+        let (s, c) = math::sin_cos(0.5 * reduced);
         let r = rate0 / (2.0 * omega0);
-        let k = r.hypot(s);
+        let k = math::hypot(r, s);
         let energy = 2.0 * omega0_squared * k * k;
         if !energy.is_finite() {
             return Err(format!(
@@ -257,7 +258,7 @@ impl Scene for Pendulum {
         let (theta, rate) = match *self.motion {
             Motion::Libration { ref modulus, u0 } => {
                 let j = modulus.jacobi(w * t + u0);
-                (2.0 * (k * j.sn).atan2(j.dn), 2.0 * k * w * j.cn)
+                (2.0 * math::atan2(k * j.sn, j.dn), 2.0 * k * w * j.cn)
             }
             Motion::Rotation {
                 ref modulus,
@@ -269,14 +270,17 @@ impl Scene for Pendulum {
             }
             Motion::Separatrix { psi0, sigma } => {
                 let psi = sigma.mul_add(w * t, psi0);
-                (2.0 * psi.sinh().atan(), 2.0 * sigma * w / psi.cosh())
+                (
+                    2.0 * math::atan(math::sinh(psi)),
+                    2.0 * sigma * w / math::cosh(psi),
+                )
             }
         };
         Some((self.turns + theta, rate))
     }
     /// `½θ'² + 2ω₀²·sin²(θ/2)` (`= ½θ'² + ω₀²(1 − cos θ)`, without its cancellation at small θ).
     fn energy(&self, x: &f64, v: &f64) -> Option<f64> {
-        let s = (0.5 * x).sin();
+        let s = math::sin(0.5 * x);
         Some(0.5 * v * v + 2.0 * self.force.omega0_squared * s * s)
     }
 }

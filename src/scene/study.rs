@@ -1,5 +1,6 @@
 //! Speed against accuracy on scenes: convergence orders and work–precision.
 
+use crate::math;
 use serde::Serialize;
 
 use super::{
@@ -19,7 +20,10 @@ pub fn halving(dt_max: f64, n: usize) -> Vec<f64> {
 
 /// The least-squares slope of `ln y` against `ln x`.
 pub fn log_slope(points: &[(f64, f64)]) -> f64 {
-    let logs: Vec<(f64, f64)> = points.iter().map(|(x, y)| (x.ln(), y.ln())).collect();
+    let logs: Vec<(f64, f64)> = points
+        .iter()
+        .map(|(x, y)| (math::ln(*x), math::ln(*y)))
+        .collect();
     let n = logs.len() as f64;
     let (mx, my) = (
         logs.iter().map(|p| p.0).sum::<f64>() / n,

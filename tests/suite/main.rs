@@ -1,5 +1,10 @@
 //! Every integration test in one binary: one link instead of fifteen, which
 //! is most of the time `cargo test` spends after the release build.
+//!
+//! The tests' reference values may use the C library's elementary functions
+//! (`clippy.toml` keeps them out of steplab itself): they are compared within
+//! tolerances, never bit for bit.
+#![allow(clippy::disallowed_methods)]
 
 mod common;
 mod support;

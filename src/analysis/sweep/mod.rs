@@ -234,13 +234,33 @@ fn fill_rows<M: Integrator + ?Sized>(
 ) {
     let n = grid.resolution;
     let (omegas, _) = column_omegas(grid);
+    for_each_row(points, n, &|r, row| {
+        lanes::fill_row(method, &omegas, grid.delta.point(first + r, n), tol, row);
+        row_done();
+    });
+}
+
+/// Runs `fill(r, row)` on each row of `n` points, in parallel. Not generic:
+/// rayon's machinery is compiled once here, not once per method family (the
+/// row's kernel inside `fill` is what each family needs its own copy of).
+fn for_each_row(
+    points: &mut [SweepPoint],
+    n: usize,
+    fill: &(dyn Fn(usize, &mut [SweepPoint]) + Sync),
+) {
     points
         .par_chunks_mut(n.max(1))
         .enumerate()
-        .for_each(|(r, row)| {
-            lanes::fill_row(method, &omegas, grid.delta.point(first + r, n), tol, row);
-            row_done();
-        });
+        .for_each(|(r, row)| fill(r, row));
+}
+
+/// The sum of `count(j)` over the rows `j < n`, in parallel; not generic, as
+/// [`for_each_row`].
+fn sum_rows(n: usize, count: &(dyn Fn(usize) -> ClassCounts + Sync)) -> ClassCounts {
+    (0..n)
+        .into_par_iter()
+        .map(count)
+        .reduce(ClassCounts::default, ClassCounts::merge)
 }
 
 /// Rows per block of [`sweep_blocks`]: enough to keep both cores busy, small
@@ -284,14 +304,11 @@ pub fn sweep_counts_with_progress<M: Integrator + ?Sized>(
 ) -> ClassCounts {
     let n = grid.resolution;
     let (omegas, columns) = column_omegas(grid);
-    (0..n)
-        .into_par_iter()
-        .map(|j| {
-            let counts = count_row(method, (&omegas, columns), grid.delta.point(j, n), tol);
-            row_done();
-            counts
-        })
-        .reduce(ClassCounts::default, ClassCounts::merge)
+    sum_rows(n, &|j| {
+        let counts = count_row(method, (&omegas, columns), grid.delta.point(j, n), tol);
+        row_done();
+        counts
+    })
 }
 
 /// [`sweep`] and [`sweep_counts`] for a built-in method, dispatched once so the

@@ -8,6 +8,7 @@
 //! stored per particle, so methods that carry more (the α family, BDF2,
 //! Störmer's `x_{n−1}`) are for the other scenes; the command line refuses them here.
 
+use crate::math;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -158,25 +159,20 @@ pub fn step_particles(
     impl MethodVisitor for Step<'_> {
         type Output = Result<(), StepError>;
         fn visit<M: Integrator>(self, method: &M) -> Result<(), StepError> {
-            let p = self.particles;
             let (drag, t, dt) = (self.drag, self.t, self.dt);
-            p.x.par_chunks_mut(CHUNK)
-                .zip(p.v.par_chunks_mut(CHUNK))
-                .zip(p.age.par_chunks_mut(CHUNK))
-                .zip(p.rocket.par_chunks(CHUNK))
-                .try_for_each(|(((x, v), age), rocket)| {
-                    lanes::ParticleChunk {
-                        method,
-                        x,
-                        v,
-                        age,
-                        rocket,
-                        drag,
-                        t,
-                        dt,
-                    }
-                    .step()
-                })
+            for_each_chunk(self.particles, &|x, v, age, rocket| {
+                lanes::ParticleChunk {
+                    method,
+                    x,
+                    v,
+                    age,
+                    rocket,
+                    drag,
+                    t,
+                    dt,
+                }
+                .step()
+            })
         }
     }
     method.visit(Step {
@@ -185,6 +181,22 @@ pub fn step_particles(
         t,
         dt,
     })
+}
+
+/// A chunk of [`CHUNK`] particles' positions, velocities, ages and rocket flags.
+type ChunkStep<'a> = dyn Fn(&mut [[f64; 2]], &mut [[f64; 2]], &mut [f64], &[bool]) -> Result<(), StepError>
+    + Sync
+    + 'a;
+
+/// Runs `step` on the particles chunk by chunk, in parallel, until one fails.
+/// Not generic: rayon's machinery is compiled once here, not once per method
+/// family (the chunk's kernel inside `step` is what each family needs).
+fn for_each_chunk(p: &mut Particles, step: &ChunkStep<'_>) -> Result<(), StepError> {
+    p.x.par_chunks_mut(CHUNK)
+        .zip(p.v.par_chunks_mut(CHUNK))
+        .zip(p.age.par_chunks_mut(CHUNK))
+        .zip(p.rocket.par_chunks(CHUNK))
+        .try_for_each(|(((x, v), age), rocket)| step(x, v, age, rocket))
 }
 
 /// A fireworks show in progress.
@@ -254,7 +266,7 @@ impl Fireworks {
             self.spawn(
                 method,
                 [x0, 0.0],
-                [speed * angle.sin(), speed * angle.cos()],
+                [speed * math::sin(angle), speed * math::cos(angle)],
                 f64::INFINITY,
                 hue,
                 true,
@@ -296,7 +308,7 @@ impl Fireworks {
                 self.spawn(
                     method,
                     x,
-                    [v[0] + s * a.cos(), v[1] + s * a.sin()],
+                    [v[0] + s * math::cos(a), v[1] + s * math::sin(a)],
                     life,
                     h,
                     false,
