@@ -359,16 +359,24 @@ pub fn deflated_eigenvalues(g: &Amplification) -> Vec<Complex64> {
 }
 
 /// [`deflated_eigenvalues`], each with a bound on its round-off: first-order
-/// perturbation of a polynomial root, `|δλ| ≤ δp/|q′(λ)|` with
-/// `δp = m·ε·s^m·Σ_k|λ|^k`, `s = max(1, max|g_ij|)` the size of the terms the
-/// coefficients are summed from. A root that is 0 in exact arithmetic (a
-/// redundant carried acceleration) computes as ±ε/gap; this bound says so.
+/// perturbation of a polynomial root, `|δλ| ≤ Σ_k δq_k·|λ|^k / |q′(λ)|`.
+/// The coefficient `p_k` of `det(λI − G)` is a sum of the principal minors
+/// of order `m − k`, so its round-off is at most `m·ε·C(m, k)·(m − k)!·s^(m−k)`
+/// with `s = max(1, max|g_ij|)`; `q`'s coefficients are sums of `p`'s, and
+/// carry the sum of their errors. Each coefficient's bound grows with the
+/// power of the entries it is made of, not with `s^m` for all: at Ω = 0 and
+/// a large δ an explicit method's entries are huge, and a bound of `s^m`
+/// would swallow a root of 4·10¹⁰ (RK4 at δ = 1000) and call it stable. A
+/// root that is 0 in exact arithmetic (a redundant carried acceleration)
+/// computes as ±ε/gap; this bound says so.
 pub fn deflated_roots(g: &Amplification) -> Vec<(Complex64, f64)> {
     if let Some(m) = g.mat2() {
         // det(λI − G)/(λ − 1) = λ − (tr G − 1): the same arithmetic as below, without the lists.
+        // q₀ = 1 − tr G: a sum of order-1 minors, its error of the order ε·s.
         let l = m[0][0] + m[1][1] - 1.0;
-        let size = g.max_abs().max(1.0).powi(2) * 2.0 * f64::EPSILON;
-        return vec![(Complex64::new(l, 0.0), size * (1.0 + l.abs()))];
+        let s = g.max_abs().max(1.0);
+        let bound = 2.0 * f64::EPSILON * (2.0 * s + 1.0 + l.abs());
+        return vec![(Complex64::new(l, 0.0), bound)];
     }
     let p = characteristic_polynomial(g);
     let m = p.len();
@@ -382,19 +390,48 @@ pub fn deflated_roots(g: &Amplification) -> Vec<(Complex64, f64)> {
     let q = &q[..m - 1];
     let mut roots = polynomial_roots(q);
     sort_eigenvalues(&mut roots);
-    let size = g.max_abs().max(1.0).powi(m as i32) * m as f64 * f64::EPSILON;
+    let q_errors = deflated_coefficient_errors(&p, g.max_abs().max(1.0));
     roots
         .iter()
         .enumerate()
         .map(|(i, &l)| {
-            let powers: f64 = (0..m).map(|k| math::norm(l).powi(k as i32)).sum();
+            let powers: f64 = q_errors
+                .iter()
+                .enumerate()
+                .map(|(k, e)| e * math::norm(l).powi(k as i32))
+                .sum();
             let derivative: f64 = roots
                 .iter()
                 .enumerate()
                 .filter(|(j, _)| *j != i)
                 .map(|(_, r)| math::norm(l - r))
                 .product();
-            (l, size * powers / derivative.max(f64::MIN_POSITIVE))
+            (l, powers / derivative.max(f64::MIN_POSITIVE))
         })
         .collect()
+}
+
+/// Round-off bounds on the coefficients `q_0 … q_{m−2}` of
+/// `det(λI − G)/(λ − 1)`, from `p` (`p[k]` the coefficient of `λ^k`, monic,
+/// `p.len() = m`) and the entries' size `s` (see [`deflated_roots`]).
+fn deflated_coefficient_errors(p: &[f64], s: f64) -> Vec<f64> {
+    let m = p.len();
+    let eps = f64::EPSILON * m as f64;
+    // C(m, k)·(m − k)! principal minors' terms of order m − k, each ≤ s^(m−k).
+    let terms = |k: usize| -> f64 {
+        let order = m - k;
+        let mut count = 1.0;
+        for j in 0..order {
+            count *= (m - j) as f64;
+        }
+        count * s.powi(order as i32)
+    };
+    let mut errors = vec![0.0; m - 1];
+    let (mut carried, mut sum) = (0.0, 1.0);
+    for k in (1..m).rev() {
+        sum += p[k];
+        carried += eps * terms(k) + f64::EPSILON * sum.abs();
+        errors[k - 1] = carried;
+    }
+    errors
 }

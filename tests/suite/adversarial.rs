@@ -184,3 +184,71 @@ fn no_order_is_fitted_through_runs_that_lost_the_motion() {
         v[0]
     );
 }
+
+/// At Ω = 0 (a = −Dv) a point whose spectral radius is 2 or more is
+/// unstable, however large G's entries grow: the rigid-body root is 1, so
+/// a radius ≥ 2 is another root's, and the deflated root decides. And the
+/// closed forms on both sides of RK4's and forward Euler's real-axis limits:
+/// RK4's velocity root R(−δ) = 1 − δ + δ²/2 − δ³/6 + δ⁴/24 is positive for
+/// every δ and passes 1 at δ ≈ 2.7853; forward Euler's 1 − δ passes −1 at 2.
+#[test]
+fn at_omega_zero_a_root_of_any_size_decides_the_class() {
+    use steplab::analysis::{
+        Class, DEFAULT_TOLERANCE, amplification_matrix, classify, eigenvalues,
+    };
+    use steplab::method::{CATALOGUE, Method};
+    let tol = DEFAULT_TOLERANCE;
+    let class = |m: &Method, delta: f64| {
+        let g = amplification_matrix(m, 0.0, delta).unwrap();
+        let rho = eigenvalues(&g.to_faer())
+            .unwrap()
+            .iter()
+            .fold(0.0_f64, |r, l| r.max(l.norm()));
+        (classify(&g, 0.0, tol), rho)
+    };
+    let mut checked = 0;
+    for entry in CATALOGUE {
+        let m: Method = entry.name.parse().unwrap();
+        for k in 0..=32 {
+            let delta = 10f64.powf(k as f64 / 4.0);
+            let Ok(g) = amplification_matrix(&m, 0.0, delta) else {
+                continue;
+            };
+            if !g.max_abs().is_finite() {
+                continue;
+            }
+            let (c, rho) = class(&m, delta);
+            if rho >= 2.0 && rho.is_finite() {
+                assert_eq!(
+                    c,
+                    Class::Unstable,
+                    "{} at δ = {delta}: ρ = {rho}",
+                    entry.name
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 50, "only {checked} points with ρ ≥ 2");
+    let rk4 = Method::Rk4;
+    for delta in [1e-3, 1.0, 2.78] {
+        assert_eq!(
+            class(&rk4, delta).0,
+            Class::StableMonotone,
+            "rk4 δ = {delta}"
+        );
+    }
+    for delta in [2.79, 10.0, 1000.0, 1e8] {
+        assert_eq!(class(&rk4, delta).0, Class::Unstable, "rk4 δ = {delta}");
+    }
+    let fe = Method::ForwardEuler;
+    assert_eq!(class(&fe, 0.999).0, Class::StableMonotone);
+    assert_eq!(class(&fe, 1.999).0, Class::StableOscillating);
+    for delta in [2.001, 1e3, 5e7, 1e12] {
+        assert_eq!(
+            class(&fe, delta).0,
+            Class::Unstable,
+            "forward Euler δ = {delta}"
+        );
+    }
+}
