@@ -411,6 +411,20 @@ pub fn deflated_roots(g: &Amplification) -> Vec<(Complex64, f64)> {
         .collect()
 }
 
+/// For a 3×3 `G` at K = 0: the deflated quadratic `λ² + q₁λ + q₀ =
+/// det(λI − G)/(λ − 1)` as `[q₀, q₁]`, and the round-off bounds of both
+/// (see [`deflated_roots`]); `None` for other sizes.
+pub(crate) fn deflated_quadratic(g: &Amplification) -> Option<([f64; 2], [f64; 2])> {
+    if g.size() != 3 {
+        return None;
+    }
+    let p = characteristic_polynomial(g);
+    let q1 = 1.0 + p[2];
+    let q0 = q1 + p[1];
+    let e = deflated_coefficient_errors(&p, g.max_abs().max(1.0));
+    Some(([q0, q1], [e[0], e[1]]))
+}
+
 /// Round-off bounds on the coefficients `q_0 … q_{m−2}` of
 /// `det(λI − G)/(λ − 1)`, from `p` (`p[k]` the coefficient of `λ^k`, monic,
 /// `p.len() = m`) and the entries' size `s` (see [`deflated_roots`]).

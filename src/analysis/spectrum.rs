@@ -5,7 +5,9 @@ use num_complex::Complex64;
 use serde::Serialize;
 
 use super::decision::{Decision2, polynomial_decision};
-use super::eigen::{Eig2, deflated_eigenvalues, deflated_roots, eigenvalues_of, spectral_radius};
+use super::eigen::{
+    Eig2, deflated_eigenvalues, deflated_quadratic, deflated_roots, eigenvalues_of, spectral_radius,
+};
 use super::linearise::{Amplification, amplification_matrix};
 use crate::method::Integrator;
 use crate::model::StepError;
@@ -118,9 +120,12 @@ pub fn classify(g: &Amplification, omega: f64, tol: f64) -> Class {
     if omega == 0.0 {
         let roots = deflated_roots(g);
         let stable = roots.iter().all(|(l, e)| math::norm(l) <= 1.0 + tol + e);
-        let monotone = roots
-            .iter()
-            .all(|(l, e)| l.im.abs() <= tol + e && l.re >= -(tol + e));
+        let monotone = match deflated_quadratic(g) {
+            Some((q, e)) => quadratic_roots_non_negative(q, e, tol),
+            None => roots
+                .iter()
+                .all(|(l, e)| l.im.abs() <= tol + e && l.re >= -(tol + e)),
+        };
         return Class::from_decision(stable, monotone);
     }
     // NaN compares false: a NaN radius is unstable.
@@ -144,6 +149,25 @@ pub fn classify(g: &Amplification, omega: f64, tol: f64) -> Class {
         },
     };
     Class::from_decision(stable, real_non_negative)
+}
+
+/// Whether both roots of `λ² + q₁λ + q₀` (`q = [q₀, q₁]`, each coefficient
+/// within its round-off bound `e`) are real and non-negative — or complex
+/// with `|Im λ| ≤ tol` and a non-negative real part — decided from the
+/// coefficients, not the roots: by Descartes' rule of signs, a quadratic with
+/// real roots has both ≥ 0 exactly when `q₁ ≤ 0 ≤ q₀`. Roots are no use here:
+/// at the edge of monotone decay a method that carries a redundant
+/// acceleration has a double root at 0, where a round-off of ε in `q₀` moves
+/// the roots by √ε and a root-by-root test errs by 10⁻⁷ in δ (HHT-α with
+/// α = 0 came out monotone to δ = 2.0000003; exactly: 2).
+fn quadratic_roots_non_negative([q0, q1]: [f64; 2], [e0, e1]: [f64; 2], tol: f64) -> bool {
+    let discriminant = q1 * q1 - 4.0 * q0;
+    let slack = 2.0 * q1.abs() * e1 + 4.0 * e0 + 4.0 * f64::EPSILON * (q1 * q1 + 4.0 * q0.abs());
+    if discriminant < -(4.0 * tol * tol + slack) {
+        // Complex, |Im λ| = √(−discriminant)/2 > tol: oscillating.
+        return false;
+    }
+    q1 <= e1 && q0 >= -e0
 }
 
 /// ρ(G) at `(Ω, ·)` as [`classify`] sees it: the closed-form 2×2 radius, the

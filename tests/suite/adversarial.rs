@@ -252,3 +252,28 @@ fn at_omega_zero_a_root_of_any_size_decides_the_class() {
         );
     }
 }
+
+/// HHT-α with α = 0 is the trapezoidal rule carrying its acceleration: on
+/// a = −Dv its velocity root is (1 − δ/2)/(1 + δ/2), non-negative exactly
+/// for δ ≤ 2, and the carried root is 0 — a double root at 0 at δ = 2, where
+/// roots computed from the polynomial err by √ε. The limit is 2 to 1e-12,
+/// and the class on both sides is decided beyond round-off.
+#[test]
+fn hht_with_alpha_zero_decays_monotonically_up_to_two_exactly() {
+    use steplab::analysis::{
+        Class, DEFAULT_TOLERANCE, LimitOptions, amplification_matrix, classify, limits,
+    };
+    use steplab::method::Method;
+    let hht: Method = "hht-alpha:alpha=0".parse().unwrap();
+    let l = limits(&hht, &LimitOptions::default());
+    let d = l.delta_monotone.value().unwrap();
+    assert!((d - 2.0).abs() < 1e-12, "delta_monotone {d}");
+    for (delta, class) in [
+        (2.0 - 1e-9, Class::StableMonotone),
+        (2.0 + 1e-9, Class::StableOscillating),
+        (2.0 + 1e-6, Class::StableOscillating),
+    ] {
+        let g = amplification_matrix(&hht, 0.0, delta).unwrap();
+        assert_eq!(classify(&g, 0.0, DEFAULT_TOLERANCE), class, "δ = {delta}");
+    }
+}
