@@ -396,6 +396,15 @@ pub struct Stroke {
 }
 
 impl Stroke {
+    /// A solid line of this ink and width.
+    pub const fn solid(ink: Ink, width: f64) -> Self {
+        Stroke {
+            ink,
+            width,
+            dash: Dash::Solid,
+        }
+    }
+
     /// Series `i`'s line: solid, 2 px (the print theme dashes it by `i`).
     pub fn series(i: usize) -> Self {
         Stroke {
