@@ -7,7 +7,7 @@ use rayon::prelude::*;
 
 use super::series::{decimals4, method_series};
 use super::{Kind, Plot, PlotError, Request, phrase};
-use crate::figure::{Axis, Dash, Figure, Ink, Layer, Legend, Marker, Panel, Shape, Stroke, Swatch};
+use crate::figure::{Axis, Figure, Ink, Layer, Legend, Marker, Panel, Shape, Stroke, Swatch};
 use crate::method::Method;
 use crate::scene::{BuiltinScene, Orbit, Sample, Sampling};
 
@@ -30,10 +30,20 @@ const PERIODS: f64 = 5.0;
 
 /// The exact path's stroke: a wide light band under the methods' lines, so
 /// that a path on it stays visible and no series colour is mistaken for it.
-const EXACT: Stroke = Stroke {
-    ink: Ink::BandAccent,
-    width: 6.0,
-    dash: Dash::Solid,
+const EXACT: Stroke = Stroke::solid(Ink::BandAccent, 6.0);
+
+/// The marker on each path's first point.
+const START: Marker = Marker {
+    shape: Shape::Square,
+    size: 4.0,
+    ink: Ink::Foreground,
+};
+
+/// The marker on the orbit's centre of attraction.
+const CENTRE: Marker = Marker {
+    shape: Shape::Circle,
+    size: 5.0,
+    ink: Ink::Foreground,
 };
 
 /// Panels per row, at most.
@@ -49,30 +59,110 @@ enum View {
 }
 
 impl View {
+    /// The view of `scene`: the plane for two position components, the
+    /// phase portrait for one; an error for any other count.
+    fn of(scene: &BuiltinScene) -> Result<View, PlotError> {
+        let (x0, _) = scene.initial_state();
+        match x0.len() {
+            1 => Ok(View::Phase),
+            2 => Ok(View::Plane),
+            n => Err(PlotError(format!(
+                "trajectory draws a scene with one or two position components, and {scene} has {n}: choose --scene projectile, oscillator, damped or orbit"
+            ))),
+        }
+    }
+
     fn point(self, x: &[f64], v: &[f64]) -> (f64, f64) {
         match self {
             View::Plane => (x[0], x[1]),
             View::Phase => (x[0], v[0]),
         }
     }
+
+    /// The labels of the horizontal and vertical axes.
+    fn labels(self) -> (&'static str, &'static str) {
+        match self {
+            View::Plane => ("x", "y"),
+            View::Phase => ("x", "v = dx/dt"),
+        }
+    }
 }
 
-fn build(request: &Request) -> Result<Plot, PlotError> {
-    let scene = request
-        .scene
-        .clone()
-        .unwrap_or(BuiltinScene::Orbit(Orbit::default()));
-    let methods = request.methods_or(Method::seed);
-    let (x0, _) = scene.initial_state();
-    let view = match x0.len() {
-        1 => View::Phase,
-        2 => View::Plane,
-        n => {
-            return Err(PlotError(format!(
-                "trajectory draws a scene with one or two position components, and {scene} has {n}: choose --scene projectile, oscillator, damped or orbit"
-            )));
+/// What every panel shares: the view, the window and the exact path.
+struct Frame {
+    view: View,
+    /// The exact path with a margin, when the scene has an exact solution.
+    window: Option<((f64, f64), (f64, f64))>,
+    exact: Option<Vec<(f64, f64)>>,
+    /// The scene is the orbit, whose centre of attraction is drawn.
+    orbit: bool,
+}
+
+impl Frame {
+    /// The panel of `method`'s path `trace`, drawn in series `series`.
+    fn panel(&self, method: &Method, trace: &Trace, series: usize) -> Panel {
+        let path: Vec<(f64, f64)> = trace
+            .x
+            .iter()
+            .zip(&trace.v)
+            .map(|(x, v)| self.view.point(x, v))
+            .collect();
+        let axis = |label: &str, range: Option<(f64, f64)>| match range {
+            Some((lo, hi)) => Axis::linear(label).range(lo, hi),
+            None => Axis::linear(label),
+        };
+        let (x_label, y_label) = self.view.labels();
+        let mut panel = Panel::chart(
+            axis(x_label, self.window.map(|w| w.0)),
+            axis(y_label, self.window.map(|w| w.1)),
+        )
+        .titled(method.name());
+        if self.view == View::Plane {
+            panel = panel.equal_scale();
         }
-    };
+        if let Some(e) = &self.exact {
+            panel = panel.with(Layer::line(e.clone(), EXACT, "exact solution"));
+        }
+        if self.orbit {
+            panel = panel.with(Layer::Points {
+                points: vec![(0.0, 0.0)],
+                marker: CENTRE,
+                label: "centre of attraction".into(),
+            });
+        }
+        let first = path[0];
+        panel
+            .with(Layer::line(
+                path,
+                Stroke::series(series).width(1.5),
+                method.name(),
+            ))
+            .with(Layer::Points {
+                points: vec![first],
+                marker: START,
+                label: "start".into(),
+            })
+    }
+
+    /// The legend: each method's line, then the exact path and the markers.
+    fn legend(&self, methods: &[Method], series: &[usize]) -> Legend {
+        let mut legend = Legend::titled("Method");
+        for (m, s) in methods.iter().zip(series) {
+            legend = legend.entry(m.name(), Swatch::Line(Stroke::series(*s).width(1.5), None));
+        }
+        if self.exact.is_some() {
+            legend = legend.entry("exact solution", Swatch::Line(EXACT, None));
+        }
+        legend = legend.entry("start", Swatch::Marker(START));
+        if self.orbit {
+            legend = legend.entry("centre of attraction", Swatch::Marker(CENTRE));
+        }
+        legend
+    }
+}
+
+/// The step and the end of the run: those asked for, else the scene's.
+fn step_and_end(request: &Request, scene: &BuiltinScene) -> (f64, f64) {
     let dt = request.dt.unwrap_or(match scene {
         // Coarse enough that forward and backward Euler visibly spiral.
         BuiltinScene::Orbit(_) => 0.02,
@@ -83,89 +173,81 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
         BuiltinScene::Projectile(_) => period,
         _ => PERIODS * period,
     });
+    (dt, t_end)
+}
+
+fn build(request: &Request) -> Result<Plot, PlotError> {
+    let scene = request
+        .scene
+        .clone()
+        .unwrap_or(BuiltinScene::Orbit(Orbit::default()));
+    let methods = request.methods_or(Method::seed);
+    let view = View::of(&scene)?;
+    let (dt, t_end) = step_and_end(request, &scene);
     let steps = (t_end / dt).round().max(1.0) as usize;
     let every = steps.div_ceil(PATH_POINTS);
     let traces: Vec<Trace> = methods
         .par_iter()
         .map(|m| trace(&scene, m, dt, steps, every))
         .collect();
-    let exact = exact_path(&scene, view, t_end, period);
+    let exact = exact_path(&scene, view, t_end, scene.study_time());
     // Every panel shows the same window: the exact path with a margin, so
     // that paths are compared at one scale and one that drifts away leaves it.
-    let window = exact.as_ref().map(|e| window(e, 0.25));
+    let frame = Frame {
+        view,
+        window: exact.as_ref().map(|e| window(e, 0.25)),
+        exact,
+        orbit: matches!(scene, BuiltinScene::Orbit(_)),
+    };
     let series = method_series(&methods);
-    let (x_label, y_label) = match view {
-        View::Plane => ("x", "y"),
-        View::Phase => ("x", "v = dx/dt"),
-    };
-    let axis = |label: &str, range: Option<(f64, f64)>| match range {
-        Some((lo, hi)) => Axis::linear(label).range(lo, hi),
-        None => Axis::linear(label),
-    };
-    let start = Marker {
-        shape: Shape::Square,
-        size: 4.0,
-        ink: Ink::Foreground,
-    };
-    let centre = Marker {
-        shape: Shape::Circle,
-        size: 5.0,
-        ink: Ink::Foreground,
-    };
-    let orbit = matches!(scene, BuiltinScene::Orbit(_));
     let panels: Vec<Panel> = methods
         .iter()
         .zip(&traces)
         .zip(&series)
-        .map(|((m, tr), s)| {
-            let path: Vec<(f64, f64)> =
-                tr.x.iter()
-                    .zip(&tr.v)
-                    .map(|(x, v)| view.point(x, v))
-                    .collect();
-            let mut panel = Panel::chart(
-                axis(x_label, window.map(|w| w.0)),
-                axis(y_label, window.map(|w| w.1)),
-            )
-            .titled(m.name());
-            if view == View::Plane {
-                panel = panel.equal_scale();
-            }
-            if let Some(e) = &exact {
-                panel = panel.with(Layer::line(e.clone(), EXACT, "exact solution"));
-            }
-            if orbit {
-                panel = panel.with(Layer::Points {
-                    points: vec![(0.0, 0.0)],
-                    marker: centre,
-                    label: "centre of attraction".into(),
-                });
-            }
-            let first = path[0];
-            panel
-                .with(Layer::line(path, Stroke::series(*s).width(1.5), m.name()))
-                .with(Layer::Points {
-                    points: vec![first],
-                    marker: start,
-                    label: "start".into(),
-                })
-        })
+        .map(|((m, tr), s)| frame.panel(m, tr, *s))
         .collect();
-    let mut legend = Legend::titled("Method");
-    for (m, s) in methods.iter().zip(&series) {
-        legend = legend.entry(m.name(), Swatch::Line(Stroke::series(*s).width(1.5), None));
-    }
-    if exact.is_some() {
-        legend = legend.entry("exact solution", Swatch::Line(EXACT, None));
-    }
-    legend = legend.entry("start", Swatch::Marker(start));
-    if orbit {
-        legend = legend.entry("centre of attraction", Swatch::Marker(centre));
-    }
+    let legend = frame.legend(&methods, &series);
     let names: Vec<String> = methods.iter().map(Method::name).collect();
+    let t_shown = decimals4(steps as f64 * dt);
+    let caption = caption(&scene, &frame, &names, &traces, dt, &t_shown);
+    let columns = methods.len().clamp(1, COLUMNS);
+    let rows = methods.len().div_ceil(columns).max(1);
+    let figure_title = format!("{}, Δt = {dt}, to t = {t_shown}", scene_title(&scene));
+    Ok(Plot {
+        title: match &scene {
+            BuiltinScene::Orbit(_) => "Orbit trajectories".to_string(),
+            other => format!("Trajectories: {other}"),
+        },
+        caption,
+        figure: Figure::grid(figure_title, panels, columns).legend(legend),
+        size: (
+            (340 * columns as u32 + 240).max(700),
+            (300 * rows as u32 + 60).max(420),
+        ),
+    })
+}
+
+/// The scene as the figure's title names it.
+fn scene_title(scene: &BuiltinScene) -> String {
+    match scene {
+        BuiltinScene::Orbit(o) => format!("Kepler orbit, e = {}", o.eccentricity),
+        other => other.to_string(),
+    }
+}
+
+/// The caption: the scene, the step and span, what the panels show, and
+/// each method's energy change and why it stopped, where it did.
+fn caption(
+    scene: &BuiltinScene,
+    frame: &Frame,
+    names: &[String],
+    traces: &[Trace],
+    dt: f64,
+    t_shown: &str,
+) -> String {
     let energy: Vec<String> = names
         .iter()
-        .zip(&traces)
+        .zip(traces)
         .filter_map(|(n, tr)| {
             let (e0, e1) = (tr.energy[0], *tr.energy.last()?);
             (e0.is_finite() && e1.is_finite() && e0 != 0.0)
@@ -174,36 +256,29 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
         .collect();
     let stopped: Vec<String> = names
         .iter()
-        .zip(&traces)
+        .zip(traces)
         .filter_map(|(n, tr)| tr.stopped.as_ref().map(|why| format!("{n} stops: {why}")))
         .collect();
-    let what = match view {
+    let what = match frame.view {
         View::Plane => "the path in the (x, y) plane, equal scale on both axes",
         View::Phase => "the phase portrait (x, v)",
     };
-    let what = if exact.is_some() {
+    let what = if frame.exact.is_some() {
         format!("{what}, over the exact one (the wide light line)")
     } else {
         what.to_string()
     };
-    let (title, scene_text) = match &scene {
-        BuiltinScene::Orbit(o) => (
-            "Orbit trajectories".to_string(),
-            format!(
-                "The Kepler orbit of eccentricity {} (inverse-square gravity, period 2π)",
-                o.eccentricity
-            ),
+    let scene_text = match scene {
+        BuiltinScene::Orbit(o) => format!(
+            "The Kepler orbit of eccentricity {} (inverse-square gravity, period 2π)",
+            o.eccentricity
         ),
-        other => (
-            format!("Trajectories: {other}"),
-            format!("The {other} scene"),
-        ),
+        other => format!("The {other} scene"),
     };
     let mut caption = format!(
-        "{scene_text}, stepped with Δt = {dt} to t = {}: for each of {}, {what}, in one window for every panel (paths \
+        "{scene_text}, stepped with Δt = {dt} to t = {t_shown}: for each of {}, {what}, in one window for every panel (paths \
          that leave it are cut at its edge).",
-        decimals4(steps as f64 * dt),
-        phrase(&names),
+        phrase(names),
     );
     if !energy.is_empty() {
         caption.push_str(&format!(
@@ -214,25 +289,7 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
     if !stopped.is_empty() {
         caption.push_str(&format!(" {}.", stopped.join("; ")));
     }
-    let columns = methods.len().clamp(1, COLUMNS);
-    let rows = methods.len().div_ceil(columns).max(1);
-    let figure_title = format!(
-        "{}, Δt = {dt}, to t = {}",
-        match &scene {
-            BuiltinScene::Orbit(o) => format!("Kepler orbit, e = {}", o.eccentricity),
-            other => other.to_string(),
-        },
-        decimals4(steps as f64 * dt)
-    );
-    Ok(Plot {
-        title,
-        caption,
-        figure: Figure::grid(figure_title, panels, columns).legend(legend),
-        size: (
-            (340 * columns as u32 + 240).max(700),
-            (300 * rows as u32 + 60).max(420),
-        ),
-    })
+    caption
 }
 
 /// The exact solution over `[0, t_end]` as drawn by `view` — one period when
