@@ -4,7 +4,7 @@
 use rayon::prelude::*;
 
 use super::{Kind, Plot, PlotError, Request, phrase};
-use crate::figure::{Axis, Dash, Figure, Ink, Layer, Legend, Marker, Panel, Shape, Stroke, Swatch};
+use crate::figure::{Axis, Figure, Ink, Layer, Legend, Marker, Panel, Shape, Stroke, Swatch};
 use crate::method::{Integrator, Method, XV};
 use crate::scene::{Fireworks, FireworksOptions};
 
@@ -89,81 +89,81 @@ fn colour(hue: f64) -> usize {
     ((hue * COLOURS as f64) as usize).min(COLOURS - 1)
 }
 
-fn build(request: &Request) -> Result<Plot, PlotError> {
-    let methods = request.methods_or(|| vec![Method::SymplecticEuler]);
-    if let Some(m) = methods.iter().find(|m| m.layout() != XV) {
-        return Err(PlotError(format!(
+/// A particle's head, in series ink `c`.
+fn head(c: usize) -> Marker {
+    Marker {
+        shape: Shape::Circle,
+        size: 2.0,
+        ink: Ink::Series(c),
+    }
+}
+
+/// A particle's trail, in series ink `c`.
+fn trail(c: usize) -> Stroke {
+    Stroke::solid(Ink::Series(c), 1.0)
+}
+
+/// An error naming the first of `methods` that carries more than (x, v).
+fn check_layout(methods: &[Method]) -> Result<(), PlotError> {
+    match methods.iter().find(|m| m.layout() != XV) {
+        Some(m) => Err(PlotError(format!(
             "the fireworks store (x, v) per particle, and {m} carries more ({}): choose methods on (x, v) from `steplab methods`",
             m.layout()
                 .iter()
                 .map(|c| c.name)
                 .collect::<Vec<_>>()
                 .join(", ")
-        )));
+        ))),
+        None => Ok(()),
     }
-    let options = request.fireworks.unwrap_or_default();
-    let dt = request.dt.unwrap_or(DT);
-    let shows: Vec<Busiest> = methods
-        .par_iter()
-        .map(|m| busiest(m, options, dt))
-        .collect();
-    let head = |c: usize| Marker {
-        shape: Shape::Circle,
-        size: 2.0,
-        ink: Ink::Series(c),
-    };
-    let trail = |c: usize| Stroke {
-        ink: Ink::Series(c),
-        width: 1.0,
-        dash: Dash::Solid,
-    };
-    let panels: Vec<Panel> = methods
-        .iter()
-        .zip(&shows)
-        .map(|(m, show)| {
-            // One line and one set of heads per colour: a trail ends where a NaN breaks the line.
-            let mut lines: Vec<Vec<(f64, f64)>> = vec![Vec::new(); COLOURS];
-            let mut heads: Vec<Vec<(f64, f64)>> = vec![Vec::new(); COLOURS];
-            for (points, hue) in &show.trails {
-                let c = colour(*hue);
-                if let Some(last) = points.last() {
-                    heads[c].push(*last);
-                }
-                lines[c].extend(points.iter().copied());
-                lines[c].push((f64::NAN, f64::NAN));
-            }
-            let mut panel = Panel::chart(
-                Axis::linear("x (m)").range(VIEW.0.0, VIEW.0.1),
-                Axis::linear("height (m)").range(VIEW.1.0, VIEW.1.1),
-            )
-            .equal_scale()
-            .titled(format!(
-                "{}: t = {:.2} s, {} particles alive",
-                m.name(),
-                show.t,
-                show.live
-            ));
-            for (c, (line, points)) in lines.into_iter().zip(heads).enumerate() {
-                if points.is_empty() {
-                    continue;
-                }
-                panel = panel
-                    .with(Layer::line(line, trail(c), format!("trails, colour {c}")))
-                    .with(Layer::Points {
-                        points,
-                        marker: head(c),
-                        label: format!("particles, colour {c}"),
-                    });
-            }
-            panel
-        })
-        .collect();
-    let names: Vec<String> = methods.iter().map(Method::name).collect();
+}
+
+/// The panel of `method`'s show at its busiest moment.
+fn panel(method: &Method, show: &Busiest) -> Panel {
+    // One line and one set of heads per colour: a trail ends where a NaN breaks the line.
+    let mut lines: Vec<Vec<(f64, f64)>> = vec![Vec::new(); COLOURS];
+    let mut heads: Vec<Vec<(f64, f64)>> = vec![Vec::new(); COLOURS];
+    for (points, hue) in &show.trails {
+        let c = colour(*hue);
+        if let Some(last) = points.last() {
+            heads[c].push(*last);
+        }
+        lines[c].extend(points.iter().copied());
+        lines[c].push((f64::NAN, f64::NAN));
+    }
+    let mut panel = Panel::chart(
+        Axis::linear("x (m)").range(VIEW.0.0, VIEW.0.1),
+        Axis::linear("height (m)").range(VIEW.1.0, VIEW.1.1),
+    )
+    .equal_scale()
+    .titled(format!(
+        "{}: t = {:.2} s, {} particles alive",
+        method.name(),
+        show.t,
+        show.live
+    ));
+    for (c, (line, points)) in lines.into_iter().zip(heads).enumerate() {
+        if points.is_empty() {
+            continue;
+        }
+        panel = panel
+            .with(Layer::line(line, trail(c), format!("trails, colour {c}")))
+            .with(Layer::Points {
+                points,
+                marker: head(c),
+                label: format!("particles, colour {c}"),
+            });
+    }
+    panel
+}
+
+/// The legend: the methods, then what a head and a trail are.
+fn legend(names: &[String], dt: f64) -> Legend {
     let mut legend = Legend::titled("Stepped with");
-    for n in &names {
+    for n in names {
         legend = legend.entry(n.clone(), Swatch::Blank);
     }
-    legend = legend
+    legend
         .entry("a particle", Swatch::Marker(head(0)))
         .entry(
             format!("its last {TRAIL} positions"),
@@ -172,18 +172,22 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
         .entry(
             format!("every {} s", RECORD_EVERY as f64 * dt),
             Swatch::Blank,
-        );
+        )
+}
+
+/// The caption: the show, the step, and each method's busiest moment and failure.
+fn caption(options: &FireworksOptions, names: &[String], shows: &[Busiest], dt: f64) -> String {
     let moments: Vec<String> = names
         .iter()
-        .zip(&shows)
+        .zip(shows)
         .map(|(n, s)| format!("{n} at t = {:.2} s with {} alive", s.t, s.live))
         .collect();
     let failed: Vec<String> = names
         .iter()
-        .zip(&shows)
+        .zip(shows)
         .filter_map(|(n, s)| s.failed.as_ref().map(|f| format!("{n}: {f}")))
         .collect();
-    let caption = format!(
+    format!(
         "The notes' closing exercise: {} rockets launched at random times and angles from seed {}, each bursting at its \
          apex into {} sparks under gravity and air drag, fading with age and removed when they die; stepped with Δt = \
          {dt}. Shown at the busiest moment, {}: each particle's last {TRAIL} recorded positions (one every {} steps), \
@@ -198,7 +202,25 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
         } else {
             format!(" {}.", failed.join("; "))
         }
-    );
+    )
+}
+
+fn build(request: &Request) -> Result<Plot, PlotError> {
+    let methods = request.methods_or(|| vec![Method::SymplecticEuler]);
+    check_layout(&methods)?;
+    let options = request.fireworks.unwrap_or_default();
+    let dt = request.dt.unwrap_or(DT);
+    let shows: Vec<Busiest> = methods
+        .par_iter()
+        .map(|m| busiest(m, options, dt))
+        .collect();
+    let panels: Vec<Panel> = methods
+        .iter()
+        .zip(&shows)
+        .map(|(m, show)| panel(m, show))
+        .collect();
+    let names: Vec<String> = methods.iter().map(Method::name).collect();
+    let caption = caption(&options, &names, &shows, dt);
     let columns = methods.len().clamp(1, 3);
     let rows = methods.len().div_ceil(columns);
     let title = if methods.len() == 1 {
@@ -209,7 +231,7 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
     Ok(Plot {
         title: "Fireworks".into(),
         caption,
-        figure: Figure::grid(title, panels, columns).legend(legend),
+        figure: Figure::grid(title, panels, columns).legend(legend(&names, dt)),
         size: (760 * columns as u32 + 240, 560 * rows as u32 + 60),
     })
 }
