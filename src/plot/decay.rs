@@ -9,7 +9,7 @@ use super::series::{
 };
 use super::{Kind, Plot, PlotError, Request, phrase};
 use crate::analysis::{Limit, LimitOptions, delta_monotone, delta_stable, velocity_decay};
-use crate::figure::{Axis, Dash, Figure, Ink, Layer, Legend, Marker, Panel, Shape, Stroke, Swatch};
+use crate::figure::{Axis, Figure, Ink, Layer, Legend, Marker, Panel, Shape, Stroke, Swatch};
 use crate::method::Method;
 
 /// The kind.
@@ -33,11 +33,7 @@ const R_SHOWN: f64 = 2.0;
 
 /// The exact factor's line: wide and grey under the curves, a stroke no
 /// method's curve has in any theme (print dashes the curves, not this).
-const EXACT_STROKE: Stroke = Stroke {
-    ink: Ink::Muted,
-    width: 6.0,
-    dash: Dash::Solid,
-};
+const EXACT_STROKE: Stroke = Stroke::solid(Ink::Muted, 6.0);
 
 /// The monotone limit's marker.
 fn monotone_marker(series: usize) -> Marker {
@@ -83,40 +79,12 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
             limit: limit_along(*stable, 1.0).filter(|d| *d < hi),
         })
         .collect();
-    let legend = Legend::titled("Method");
-    let (layers, legend) = curve_layers(&curves, legend);
-    let mut marks = Vec::new();
-    for (c, (_, monotone, _)) in curves.iter().zip(&computed) {
-        let at = limit_along(*monotone, 1.0).filter(|d| *d < hi);
-        if let (Some(d), Some(r)) = (at, value_at(&c.points, at)) {
-            marks.push(Layer::mark((d, r), monotone_marker(c.series), ""));
-        }
-    }
-    let mut legend = legend;
+    let (layers, legend) = curve_layers(&curves, Legend::titled("Method"));
+    let marks = monotone_marks(&curves, &computed, hi);
     let marked = !marks.is_empty();
-    if marked {
-        legend = legend.entry(
-            "leaves the monotone band (●)",
-            Swatch::Marker(Marker {
-                ink: Ink::Muted,
-                ..monotone_marker(0)
-            }),
-        );
-    }
-    let legend = legend
-        .entry("exact e^(−δ)", Swatch::Line(EXACT_STROKE, None))
-        .entry("|r| ≤ 1: stable", Swatch::Fill(Ink::BandLight))
-        .entry("0 ≤ r ≤ 1: monotone", Swatch::Fill(Ink::BandAccent));
-    let values = computed
-        .iter()
-        .flat_map(|(_, _, p)| p.iter().map(|q| q.1))
-        .filter(|r| r.is_finite());
-    let (lo, top) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
-        (lo.min(r), hi.max(r))
-    });
-    let y = Axis::linear("r(δ)").range(lo.clamp(-R_SHOWN, -1.05), top.clamp(1.05, R_SHOWN));
+    let legend = band_legend(legend, marked);
     let exact: Vec<(f64, f64)> = deltas.iter().map(|&d| (d, (-d).exp())).collect();
-    let panel = Panel::chart(Axis::linear("δ = Δt·D").range(0.0, hi), y)
+    let panel = Panel::chart(Axis::linear("δ = Δt·D").range(0.0, hi), r_axis(&computed))
         .with(Layer::Band {
             x: None,
             y: Some((-1.0, 1.0)),
@@ -130,13 +98,70 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
         .with(Layer::line(exact, EXACT_STROKE, "exact e^(−δ)"))
         .with_all(layers)
         .with_all(marks);
+    let dotted = curves.iter().any(|c| c.limit.is_some());
+    let caption = caption(&names, &computed, dotted, marked);
+    let title = "Velocity decay on a = −Dv: v₊ = r·v";
+    Ok(Plot {
+        title: title.into(),
+        caption,
+        figure: Figure::single(title, panel).legend(legend),
+        size: (1000, 680),
+    })
+}
+
+/// A mark on each curve where it leaves the monotone band, inside `δ < hi`.
+fn monotone_marks(curves: &[Curve], computed: &[Decay], hi: f64) -> Vec<Layer> {
+    let mut marks = Vec::new();
+    for (c, (_, monotone, _)) in curves.iter().zip(computed) {
+        let at = limit_along(*monotone, 1.0).filter(|d| *d < hi);
+        if let (Some(d), Some(r)) = (at, value_at(&c.points, at)) {
+            marks.push(Layer::mark((d, r), monotone_marker(c.series), ""));
+        }
+    }
+    marks
+}
+
+/// `legend` with the monotone mark (when `marked`), the exact line and the bands.
+fn band_legend(mut legend: Legend, marked: bool) -> Legend {
+    if marked {
+        legend = legend.entry(
+            "leaves the monotone band (●)",
+            Swatch::Marker(Marker {
+                ink: Ink::Muted,
+                ..monotone_marker(0)
+            }),
+        );
+    }
+    legend
+        .entry("exact e^(−δ)", Swatch::Line(EXACT_STROKE, None))
+        .entry("|r| ≤ 1: stable", Swatch::Fill(Ink::BandLight))
+        .entry("0 ≤ r ≤ 1: monotone", Swatch::Fill(Ink::BandAccent))
+}
+
+/// The r axis: the curves' finite range, widened to show both bands whole
+/// and cut at [`R_SHOWN`].
+fn r_axis(computed: &[Decay]) -> Axis {
+    let values = computed
+        .iter()
+        .flat_map(|(_, _, p)| p.iter().map(|q| q.1))
+        .filter(|r| r.is_finite());
+    let (lo, top) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
+        (lo.min(r), hi.max(r))
+    });
+    Axis::linear("r(δ)").range(lo.clamp(-R_SHOWN, -1.05), top.clamp(1.05, R_SHOWN))
+}
+
+/// The caption: what the curves and bands mean, how curves are marked
+/// (`dotted` past a stability limit, `marked` where they leave the monotone
+/// band) and each method's limits.
+fn caption(names: &[String], computed: &[Decay], dotted: bool, marked: bool) -> String {
     let limit_text = |l: &Limit| match l {
         Limit::Finite(v) => format!("δ = {}", short(*v, 4)),
         Limit::Unbounded => "every δ".into(),
     };
     let limits: Vec<String> = names
         .iter()
-        .zip(&computed)
+        .zip(computed)
         .map(|(n, (stable, monotone, _))| {
             format!(
                 "{n} monotone to {}, stable to {}",
@@ -145,7 +170,6 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
             )
         })
         .collect();
-    let dotted = curves.iter().any(|c| c.limit.is_some());
     let past = PAST_LIMIT_DASH.name();
     let marking = match (dotted, marked) {
         (true, true) => format!(
@@ -155,19 +179,12 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
         (false, true) => "Curves are marked where they leave the monotone band (●). ".into(),
         (false, false) => String::new(),
     };
-    let caption = format!(
+    format!(
         "The factor r by which one step multiplies the velocity under pure damping a = −Dv, for {}; the exact factor e^(−δ) \
          is the wide {} grey line under the curves. Inside the band 0 ≤ r ≤ 1 the decay is monotone; inside |r| ≤ 1 it is stable, and below 0 it flips \
          sign each step. {marking}Limits: {}.",
-        phrase(&names),
+        phrase(names),
         EXACT_STROKE.dash.name(),
         limits.join("; ")
-    );
-    let title = "Velocity decay on a = −Dv: v₊ = r·v";
-    Ok(Plot {
-        title: title.into(),
-        caption,
-        figure: Figure::single(title, panel).legend(legend),
-        size: (1000, 680),
-    })
+    )
 }
