@@ -55,8 +55,9 @@ struct Trace {
     step_error: Option<String>,
 }
 
-fn build(request: &Request) -> Result<Plot, PlotError> {
-    let methods = request.methods_or(Method::seed);
+/// The scene asked for (the undamped oscillator by default); an error when
+/// it has no energy.
+fn scene_with_energy(request: &Request) -> Result<BuiltinScene, PlotError> {
     let scene = request
         .scene
         .clone()
@@ -67,6 +68,50 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
             scene.name()
         )));
     }
+    Ok(scene)
+}
+
+/// A horizontal line to `x_max` at each method's bound, where it has one.
+fn bound_lines(bounds: &[Option<f64>], names: &[String], x_max: f64) -> Vec<Layer> {
+    bounds
+        .iter()
+        .zip(names)
+        .filter_map(|(bound, name)| {
+            bound.map(|b| {
+                Layer::line(
+                    vec![(0.0, b), (x_max, b)],
+                    BOUND_STROKE,
+                    format!("{name}: bound from conserved Q"),
+                )
+            })
+        })
+        .collect()
+}
+
+/// An upward arrow in its series' ink.
+fn arrow(ink: Ink) -> Marker {
+    Marker {
+        shape: Shape::ArrowUp,
+        size: 6.0,
+        ink,
+    }
+}
+
+/// An arrow at the last point of each run that diverged.
+fn divergence_marks(traces: &[Trace], series: &[usize]) -> Vec<Layer> {
+    traces
+        .iter()
+        .zip(series)
+        .filter_map(|(t, s)| match (t.diverged, t.points.last()) {
+            (true, Some(last)) => Some(Layer::mark(*last, arrow(Ink::Series(*s)), "")),
+            _ => None,
+        })
+        .collect()
+}
+
+fn build(request: &Request) -> Result<Plot, PlotError> {
+    let methods = request.methods_or(Method::seed);
+    let scene = scene_with_energy(request)?;
     let period = scene.period();
     let dt = request.dt.unwrap_or_else(|| scene.default_dt());
     let t_end = request
@@ -99,31 +144,11 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
     let (layers, mut legend) = curve_layers(&curves, Legend::titled("Method"));
     // The span asked for (the run's whole steps may end a fraction of a step short).
     let x_max = t_end / unit;
-    let mut extra = Vec::new();
     let bounds = bounds(&scene, &methods, dt);
-    for (i, bound) in bounds.iter().enumerate() {
-        if let Some(b) = bound {
-            extra.push(Layer::line(
-                vec![(0.0, *b), (x_max, *b)],
-                BOUND_STROKE,
-                format!("{}: bound from conserved Q", names[i]),
-            ));
-        }
-    }
     if bounds.iter().any(Option::is_some) {
         legend = legend.entry("bound from a conserved Q", Swatch::Line(BOUND_STROKE, None));
     }
-    let arrow = |ink| Marker {
-        shape: Shape::ArrowUp,
-        size: 6.0,
-        ink,
-    };
-    let mut marks = Vec::new();
-    for (t, s) in traces.iter().zip(&series) {
-        if let (true, Some(last)) = (t.diverged, t.points.last()) {
-            marks.push(Layer::mark(*last, arrow(Ink::Series(*s)), ""));
-        }
-    }
+    let marks = divergence_marks(&traces, &series);
     if !marks.is_empty() {
         legend = legend.entry("diverged there", Swatch::Marker(arrow(Ink::Muted)));
     }
@@ -137,7 +162,7 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
         Axis::log("|E − E₀| / E₀"),
     )
     .with_all(layers)
-    .with_all(extra)
+    .with_all(bound_lines(&bounds, &names, x_max))
     .with_all(marks);
     let step = step_text(&scene, dt);
     let span = match period {
