@@ -92,154 +92,104 @@ fn layout(quantity: Quantity, x: XQuantity, omega_max: Option<f64>) -> Layout {
     }
 }
 
-fn build(request: &Request, quantity: Quantity) -> Result<Plot, PlotError> {
-    let methods = request.methods_or(|| match request.x {
-        XQuantity::Omega => Method::seed(),
-        XQuantity::PeriodRatio => STRUCTURAL_MEMBERS
-            .iter()
-            .map(|s| s.parse().expect("a built-in member"))
-            .collect(),
-    });
-    let layout = layout(quantity, request.x, request.omega_max);
-    // Ω per unit of the horizontal axis.
-    let omega_per_x = match request.x {
-        XQuantity::Omega => 1.0,
-        XQuantity::PeriodRatio => std::f64::consts::TAU,
-    };
-    let (lo, hi, log_x) = layout.x;
-    let xs = samples(if log_x { lo } else { lo.max(0.0) }, hi, SAMPLES, log_x);
-    let options = LimitOptions {
-        tolerance: request.tolerance,
-        ..LimitOptions::default()
-    };
-    let series = method_series(&methods);
-    let computed: Vec<(Limit, Vec<(f64, f64)>)> = methods
-        .par_iter()
-        .map(|m| {
-            let limit = omega_stable(m, &options);
-            let points = xs
-                .iter()
-                .map(|&x| (x, value(m, x * omega_per_x, quantity, layout.log_y)))
-                .collect();
-            (limit, points)
-        })
-        .collect();
-    let names: Vec<String> = methods.iter().map(Method::name).collect();
-    let curves: Vec<Curve> = methods
+/// A method's stability limit in Ω and its curve against the horizontal axis.
+type Computed = (Limit, Vec<(f64, f64)>);
+
+/// The largest finite value of the curves that `pick` keeps.
+fn data_max(computed: &[Computed], pick: impl Fn(f64) -> bool) -> f64 {
+    computed
         .iter()
-        .zip(&computed)
-        .zip(&series)
-        .map(|((m, (limit, points)), s)| Curve {
-            label: m.name(),
-            series: *s,
-            points: points.clone(),
-            limit: limit_along(*limit, 1.0 / omega_per_x).filter(|x| *x < hi),
-        })
-        .collect();
-    let (layers, legend) = curve_layers(&curves, Legend::titled("Method"));
-    let x_label = match request.x {
+        .flat_map(|(_, p)| p.iter().map(|q| q.1))
+        .filter(|v| v.is_finite() && pick(*v))
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// The horizontal axis over `layout.x`, labelled by what it measures.
+fn x_axis(x: XQuantity, layout: &Layout) -> Axis {
+    let (lo, hi, log_x) = layout.x;
+    let x_label = match x {
         XQuantity::Omega => "Ω = Δt·√K",
         XQuantity::PeriodRatio => "Δt / T  (T = 2π/√K)",
     };
-    let x_axis = if log_x {
+    if log_x {
         Axis::log(x_label).range(lo, hi)
     } else {
         Axis::linear(x_label).range(lo.max(0.0), hi)
-    };
-    let data_max = |pick: &dyn Fn(f64) -> bool| {
-        computed
+    }
+}
+
+/// The spectral radius' axis, with the line ρ = 1 and, against Δt/T, each
+/// method's ρ∞ marked at the right edge `hi`; `legend` gains their entries.
+fn radius_axis(
+    request: &Request,
+    methods: &[Method],
+    series: &[usize],
+    computed: &[Computed],
+    hi: f64,
+    legend: Legend,
+) -> (Axis, Vec<Layer>, Legend) {
+    let top = data_max(computed, |_| true).clamp(1.05, 2.0);
+    let mut extra = vec![Layer::HLine {
+        y: 1.0,
+        stroke: Stroke::reference(),
+    }];
+    let mut legend = legend.entry("ρ = 1", Swatch::Line(Stroke::reference(), None));
+    if request.x == XQuantity::PeriodRatio {
+        for (m, s) in methods.iter().zip(series) {
+            extra.push(Layer::Mark {
+                at: (hi, rho_infinity(m)),
+                marker: Marker {
+                    shape: Shape::Circle,
+                    size: 6.0,
+                    ink: Ink::Series(*s),
+                },
+                text: String::new(),
+            });
+        }
+        legend = legend.entry(
+            "ρ∞ at the right edge",
+            Swatch::Marker(Marker::of(Shape::Circle)),
+        );
+    }
+    (Axis::linear("ρ(G)").range(0.0, top), extra, legend)
+}
+
+/// The vertical axis of the period error or the damping ratio, with a
+/// reference line at 0 when the values are signed.
+fn error_axis(quantity: Quantity, log_y: bool, computed: &[Computed]) -> (Axis, Vec<Layer>) {
+    let period = quantity == Quantity::PeriodError;
+    if log_y {
+        let label = if period {
+            "|T̄/T − 1|"
+        } else {
+            "|ξ̄| = |ln ρ| / θ"
+        };
+        // Down to where the smallest curve starts, at most 14 decades.
+        let top = data_max(computed, |v| v > 0.0).min(10.0);
+        let bottom = computed
             .iter()
-            .flat_map(|(_, p)| p.iter().map(|q| q.1))
-            .filter(|v| v.is_finite() && pick(*v))
-            .fold(f64::NEG_INFINITY, f64::max)
-    };
-    let (y_axis, extra, legend) = match quantity {
-        Quantity::SpectralRadius => {
-            let top = data_max(&|_| true).clamp(1.05, 2.0);
-            let mut extra = vec![Layer::HLine {
-                y: 1.0,
-                stroke: Stroke::reference(),
-            }];
-            let mut legend = legend.entry("ρ = 1", Swatch::Line(Stroke::reference(), None));
-            if request.x == XQuantity::PeriodRatio {
-                for (m, s) in methods.iter().zip(&series) {
-                    extra.push(Layer::Mark {
-                        at: (hi, rho_infinity(m)),
-                        marker: Marker {
-                            shape: Shape::Circle,
-                            size: 6.0,
-                            ink: Ink::Series(*s),
-                        },
-                        text: String::new(),
-                    });
-                }
-                legend = legend.entry(
-                    "ρ∞ at the right edge",
-                    Swatch::Marker(Marker::of(Shape::Circle)),
-                );
-            }
-            (Axis::linear("ρ(G)").range(0.0, top), extra, legend)
-        }
-        Quantity::PeriodError | Quantity::Damping if layout.log_y => {
-            let label = if quantity == Quantity::PeriodError {
-                "|T̄/T − 1|"
-            } else {
-                "|ξ̄| = |ln ρ| / θ"
-            };
-            // Down to where the smallest curve starts, at most 14 decades.
-            let top = data_max(&|v| v > 0.0).min(10.0);
-            let bottom = computed
-                .iter()
-                .flat_map(|(_, p)| p.iter().take(3).map(|q| q.1))
-                .filter(|v| v.is_finite() && *v > 0.0)
-                .fold(f64::INFINITY, f64::min)
-                .max(top * 1e-14);
-            (Axis::log(label).range(bottom, top), Vec::new(), legend)
-        }
-        Quantity::PeriodError | Quantity::Damping => {
-            let label = if quantity == Quantity::PeriodError {
-                "(T̄ − T) / T"
-            } else {
-                "ξ̄ = −ln ρ / θ"
-            };
-            (
-                Axis::linear(label),
-                vec![Layer::HLine {
-                    y: 0.0,
-                    stroke: Stroke::reference(),
-                }],
-                legend,
-            )
-        }
-    };
-    let panel = Panel::chart(x_axis, y_axis)
-        .with_all(extra)
-        .with_all(layers);
-    let unstable: Vec<String> = names
-        .iter()
-        .zip(&computed)
-        .filter(|(_, (l, _))| *l == Limit::Finite(0.0))
-        .map(|(n, _)| n.clone())
-        .collect();
-    let limited: Vec<String> = names
-        .iter()
-        .zip(&computed)
-        .filter_map(|(n, (l, _))| match l {
-            Limit::Finite(v) if *v > 0.0 => Some(format!("{n} at Ω = {v:.4}")),
-            _ => None,
-        })
-        .collect();
-    let mut facts = Vec::new();
-    if !limited.is_empty() {
-        facts.push(format!(
-            "Stability limits, where the curves turn dotted: {}",
-            phrase(&limited)
-        ));
+            .flat_map(|(_, p)| p.iter().take(3).map(|q| q.1))
+            .filter(|v| v.is_finite() && *v > 0.0)
+            .fold(f64::INFINITY, f64::min)
+            .max(top * 1e-14);
+        (Axis::log(label).range(bottom, top), Vec::new())
+    } else {
+        let label = if period {
+            "(T̄ − T) / T"
+        } else {
+            "ξ̄ = −ln ρ / θ"
+        };
+        let zero = Layer::HLine {
+            y: 0.0,
+            stroke: Stroke::reference(),
+        };
+        (Axis::linear(label), vec![zero])
     }
-    if !unstable.is_empty() {
-        facts.push(format!("unstable for every Ω > 0: {}", phrase(&unstable)));
-    }
-    let (title, what) = match (quantity, request.x) {
+}
+
+/// The chart's title and what its curves show, for the caption.
+fn title_and_what(quantity: Quantity, x: XQuantity) -> (&'static str, &'static str) {
+    match (quantity, x) {
         (Quantity::SpectralRadius, XQuantity::Omega) => (
             "Spectral radius on the oscillator a = −Kx",
             "ρ(G), the growth of an undamped oscillation per step: above ρ = 1 amplitudes grow",
@@ -266,11 +216,40 @@ fn build(request: &Request, quantity: Quantity) -> Result<Plot, PlotError> {
             "Algorithmic damping ratio against Δt/T (x'' = −Kx)",
             "the damping ratio −ln ρ/θ the method adds at each step size, signed (negative: it amplifies)",
         ),
-    };
-    let undamped: Vec<String> = if quantity == Quantity::Damping && layout.log_y {
+    }
+}
+
+/// The caption's facts: the stability limits, the methods unstable for
+/// every Ω and, for the damping ratio's magnitude, those without a curve.
+fn facts(names: &[String], computed: &[Computed], undamped_shown: bool) -> Vec<String> {
+    let unstable: Vec<String> = names
+        .iter()
+        .zip(computed)
+        .filter(|(_, (l, _))| *l == Limit::Finite(0.0))
+        .map(|(n, _)| n.clone())
+        .collect();
+    let limited: Vec<String> = names
+        .iter()
+        .zip(computed)
+        .filter_map(|(n, (l, _))| match l {
+            Limit::Finite(v) if *v > 0.0 => Some(format!("{n} at Ω = {v:.4}")),
+            _ => None,
+        })
+        .collect();
+    let mut facts = Vec::new();
+    if !limited.is_empty() {
+        facts.push(format!(
+            "Stability limits, where the curves turn dotted: {}",
+            phrase(&limited)
+        ));
+    }
+    if !unstable.is_empty() {
+        facts.push(format!("unstable for every Ω > 0: {}", phrase(&unstable)));
+    }
+    let undamped: Vec<String> = if undamped_shown {
         names
             .iter()
-            .zip(&computed)
+            .zip(computed)
             .filter(|(_, (_, p))| p.iter().all(|q| !q.1.is_finite()))
             .map(|(n, _)| n.clone())
             .collect()
@@ -283,6 +262,70 @@ fn build(request: &Request, quantity: Quantity) -> Result<Plot, PlotError> {
             phrase(&undamped)
         ));
     }
+    facts
+}
+
+fn build(request: &Request, quantity: Quantity) -> Result<Plot, PlotError> {
+    let methods = request.methods_or(|| match request.x {
+        XQuantity::Omega => Method::seed(),
+        XQuantity::PeriodRatio => STRUCTURAL_MEMBERS
+            .iter()
+            .map(|s| s.parse().expect("a built-in member"))
+            .collect(),
+    });
+    let layout = layout(quantity, request.x, request.omega_max);
+    // Ω per unit of the horizontal axis.
+    let omega_per_x = match request.x {
+        XQuantity::Omega => 1.0,
+        XQuantity::PeriodRatio => std::f64::consts::TAU,
+    };
+    let (lo, hi, log_x) = layout.x;
+    let xs = samples(if log_x { lo } else { lo.max(0.0) }, hi, SAMPLES, log_x);
+    let options = LimitOptions {
+        tolerance: request.tolerance,
+        ..LimitOptions::default()
+    };
+    let series = method_series(&methods);
+    let computed: Vec<Computed> = methods
+        .par_iter()
+        .map(|m| {
+            let limit = omega_stable(m, &options);
+            let points = xs
+                .iter()
+                .map(|&x| (x, value(m, x * omega_per_x, quantity, layout.log_y)))
+                .collect();
+            (limit, points)
+        })
+        .collect();
+    let names: Vec<String> = methods.iter().map(Method::name).collect();
+    let curves: Vec<Curve> = methods
+        .iter()
+        .zip(&computed)
+        .zip(&series)
+        .map(|((m, (limit, points)), s)| Curve {
+            label: m.name(),
+            series: *s,
+            points: points.clone(),
+            limit: limit_along(*limit, 1.0 / omega_per_x).filter(|x| *x < hi),
+        })
+        .collect();
+    let (layers, legend) = curve_layers(&curves, Legend::titled("Method"));
+    let (y_axis, extra, legend) = match quantity {
+        Quantity::SpectralRadius => radius_axis(request, &methods, &series, &computed, hi, legend),
+        Quantity::PeriodError | Quantity::Damping => {
+            let (axis, extra) = error_axis(quantity, layout.log_y, &computed);
+            (axis, extra, legend)
+        }
+    };
+    let panel = Panel::chart(x_axis(request.x, &layout), y_axis)
+        .with_all(extra)
+        .with_all(layers);
+    let (title, what) = title_and_what(quantity, request.x);
+    let facts = facts(
+        &names,
+        &computed,
+        quantity == Quantity::Damping && layout.log_y,
+    );
     let caption = format!(
         "{} for {}.{}",
         capitalised(what),
