@@ -8,7 +8,7 @@ use super::contour::boundary;
 use super::series::{method_series, same_values, samples, twin_style, twins};
 use super::{Kind, Plot, PlotError, Request, phrase};
 use crate::analysis::{Limit, LimitOptions, is_first_order, limits, stability_modulus};
-use crate::figure::{Axis, Dash, Figure, Ink, Layer, Legend, Marker, Panel, Shape, Stroke, Swatch};
+use crate::figure::{Axis, Figure, Ink, Layer, Legend, Marker, Panel, Shape, Stroke, Swatch};
 use crate::method::Method;
 
 /// The kind.
@@ -35,142 +35,173 @@ const DEFAULT_METHODS: [&str; 5] = [
     "rk4",
 ];
 
-fn build(request: &Request) -> Result<Plot, PlotError> {
-    let methods = request.methods_or(|| {
-        DEFAULT_METHODS
-            .iter()
-            .map(|s| s.parse().expect("a built-in method"))
-            .collect()
-    });
-    if let Some(m) = methods.iter().find(|m| !is_first_order(*m)) {
-        return Err(PlotError(format!(
+/// An error naming the first of `methods` without a stability function.
+fn check_first_order(methods: &[Method]) -> Result<(), PlotError> {
+    match methods.iter().find(|m| !is_first_order(*m)) {
+        Some(m) => Err(PlotError(format!(
             "{m} has no stability function R(z): its step on q' = Aq is not a function of A (a second-order form), \
              so the complex-plane region is not defined for it; its (Ω, δ) map is the analogue: steplab plot stability -m {m}"
-        )));
+        ))),
+        None => Ok(()),
     }
-    let options = LimitOptions {
-        tolerance: request.tolerance,
-        ..LimitOptions::default()
-    };
-    let limits: Vec<(Limit, Limit)> = methods
-        .par_iter()
-        .map(|m| {
-            let l = limits(m, &options);
-            (l.delta_stable, l.omega_stable)
-        })
-        .collect();
-    let window = Window::of(request, &limits);
-    let series = method_series(&methods);
-    let tol = request.tolerance;
-    let moduli: Vec<Vec<f64>> = methods.par_iter().map(|m| window.moduli(m)).collect();
-    let axes = || {
-        (
-            Axis::linear("Re z = Re Δt·λ").range(window.re.0, window.re.1),
-            Axis::linear("Im z").range(window.im.0, window.im.1),
-        )
-    };
-    let stable_field = |r: &[f64]| -> Vec<f64> { r.iter().map(|r| r - (1.0 + tol)).collect() };
-    let axes_lines = || {
-        [
-            Layer::HLine {
-                y: 0.0,
-                stroke: Stroke {
-                    ink: Ink::Muted,
-                    width: 1.0,
-                    dash: Dash::Solid,
-                },
+}
+
+/// The thin muted lines of the real and imaginary axes.
+fn axes_lines() -> [Layer; 2] {
+    let stroke = Stroke::solid(Ink::Muted, 1.0);
+    [
+        Layer::HLine { y: 0.0, stroke },
+        Layer::VLine { x: 0.0, stroke },
+    ]
+}
+
+/// Marks at a method's real limit (●, on the negative real axis) and its
+/// imaginary limit (▲, at ±i·Ω), where they are positive and finite.
+fn limit_marks((real, imag): (Limit, Limit), ink: Ink) -> Vec<Layer> {
+    let mut out = Vec::new();
+    if let Some(d) = real.value().filter(|d| *d > 0.0) {
+        out.push(Layer::mark(
+            (-d, 0.0),
+            Marker {
+                shape: Shape::Circle,
+                size: 5.0,
+                ink,
             },
-            Layer::VLine {
-                x: 0.0,
-                stroke: Stroke {
-                    ink: Ink::Muted,
-                    width: 1.0,
-                    dash: Dash::Solid,
-                },
-            },
-        ]
-    };
-    let names: Vec<String> = methods.iter().map(Method::name).collect();
-    let intervals: Vec<String> = names
-        .iter()
-        .zip(&limits)
-        .map(|(n, (real, imag))| {
-            format!(
-                "{n}: real [−{}, 0], imaginary ±{}i",
-                text(*real),
-                text(*imag)
-            )
-        })
-        .collect();
-    let marks = |(real, imag): (Limit, Limit), ink: Ink| -> Vec<Layer> {
-        let mut out = Vec::new();
-        if let Some(d) = real.value().filter(|d| *d > 0.0) {
+            "",
+        ));
+    }
+    if let Some(w) = imag.value().filter(|w| *w > 0.0) {
+        for y in [w, -w] {
             out.push(Layer::mark(
-                (-d, 0.0),
+                (0.0, y),
                 Marker {
-                    shape: Shape::Circle,
-                    size: 5.0,
+                    shape: Shape::Triangle,
+                    size: 6.0,
                     ink,
                 },
                 "",
             ));
         }
-        if let Some(w) = imag.value().filter(|w| *w > 0.0) {
-            for y in [w, -w] {
-                out.push(Layer::mark(
-                    (0.0, y),
-                    Marker {
-                        shape: Shape::Triangle,
-                        size: 6.0,
-                        ink,
-                    },
-                    "",
-                ));
-            }
-        }
-        out
-    };
-    if request.order_star {
-        let stability = Stroke {
-            ink: Ink::Foreground,
-            width: 2.5,
-            dash: Dash::Solid,
+    }
+    out
+}
+
+/// What both pictures draw from: the methods, their limits and their
+/// moduli |R(z)| sampled over the window.
+struct Regions {
+    methods: Vec<Method>,
+    names: Vec<String>,
+    /// Each method's real (δ_stable) and imaginary (Ω_stable) limit.
+    limits: Vec<(Limit, Limit)>,
+    window: Window,
+    /// |R(z)| at each of the window's nodes, per method.
+    moduli: Vec<Vec<f64>>,
+    tol: f64,
+    /// Each method's stability intervals on the axes, for the caption.
+    intervals: Vec<String>,
+}
+
+impl Regions {
+    /// The methods asked for (or the default ones) and what they draw.
+    fn of(request: &Request) -> Result<Regions, PlotError> {
+        let methods = request.methods_or(|| {
+            DEFAULT_METHODS
+                .iter()
+                .map(|s| s.parse().expect("a built-in method"))
+                .collect()
+        });
+        check_first_order(&methods)?;
+        let options = LimitOptions {
+            tolerance: request.tolerance,
+            ..LimitOptions::default()
         };
-        let panels: Vec<Panel> = methods
+        let limits: Vec<(Limit, Limit)> = methods
+            .par_iter()
+            .map(|m| {
+                let l = limits(m, &options);
+                (l.delta_stable, l.omega_stable)
+            })
+            .collect();
+        let window = Window::of(request, &limits);
+        let moduli: Vec<Vec<f64>> = methods.par_iter().map(|m| window.moduli(m)).collect();
+        let names: Vec<String> = methods.iter().map(Method::name).collect();
+        let intervals: Vec<String> = names
             .iter()
-            .zip(&moduli)
+            .zip(&limits)
+            .map(|(n, (real, imag))| {
+                format!(
+                    "{n}: real [−{}, 0], imaginary ±{}i",
+                    text(*real),
+                    text(*imag)
+                )
+            })
+            .collect();
+        Ok(Regions {
+            methods,
+            names,
+            limits,
+            window,
+            moduli,
+            tol: request.tolerance,
+            intervals,
+        })
+    }
+
+    /// The chart over the window, equal scale.
+    fn chart(&self) -> Panel {
+        Panel::chart(
+            Axis::linear("Re z = Re Δt·λ").range(self.window.re.0, self.window.re.1),
+            Axis::linear("Im z").range(self.window.im.0, self.window.im.1),
+        )
+        .equal_scale()
+    }
+
+    /// The boundary |R(z)| = 1 of the moduli `r`, as lines.
+    fn stable_boundary(&self, r: &[f64]) -> Vec<Vec<(f64, f64)>> {
+        let field: Vec<f64> = r.iter().map(|r| r - (1.0 + self.tol)).collect();
+        boundary(&self.window.xs, &self.window.ys, &field)
+    }
+
+    /// A panel per method of its order star, with the stability boundary.
+    fn order_stars(&self) -> Plot {
+        let stability = Stroke::solid(Ink::Foreground, 2.5);
+        let panels: Vec<Panel> = self
+            .methods
+            .iter()
+            .zip(&self.moduli)
             .map(|(m, r)| {
-                let star: Vec<u8> = window
+                let star: Vec<u8> = self
+                    .window
                     .nodes()
                     .zip(r)
                     .map(|((re, _), r)| u8::from(!(r.is_finite() && *r <= re.exp())))
                     .collect();
-                let (x, y) = axes();
-                let star_field: Vec<f64> = window
+                let star_field: Vec<f64> = self
+                    .window
                     .nodes()
                     .zip(r)
                     .map(|((re, _), r)| re.exp() - r)
                     .collect();
-                let mut panel = Panel::chart(x, y)
-                    .equal_scale()
+                let mut panel = self
+                    .chart()
                     .titled(m.name())
-                    .with(window.cells(&star, vec![None, Some(Ink::Oscillating)]))
+                    .with(self.window.cells(&star, vec![None, Some(Ink::Oscillating)]))
                     .with_all(axes_lines());
-                for line in boundary(&window.xs, &window.ys, &star_field) {
+                for line in boundary(&self.window.xs, &self.window.ys, &star_field) {
                     panel = panel.with(Layer::line(
                         line,
                         Stroke::reference().width(1.5),
                         "|R(z)| = |e^z|",
                     ));
                 }
-                for line in boundary(&window.xs, &window.ys, &stable_field(r)) {
+                for line in self.stable_boundary(r) {
                     panel = panel.with(Layer::line(line, stability, "|R(z)| = 1"));
                 }
                 panel
             })
             .collect();
-        let columns = (methods.len() as f64).sqrt().ceil() as usize;
-        let rows = methods.len().div_ceil(columns);
+        let columns = (self.methods.len() as f64).sqrt().ceil() as usize;
+        let rows = self.methods.len().div_ceil(columns);
         let legend = Legend::titled("Order star")
             .entry("|R(z)| > |e^z|", Swatch::Fill(Ink::Oscillating))
             .entry(
@@ -178,14 +209,14 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
                 Swatch::Line(Stroke::reference().width(1.5), None),
             )
             .entry("|R(z)| = 1 (stability)", Swatch::Line(stability, None));
-        return Ok(Plot {
+        Plot {
             title: "Order stars".into(),
             caption: format!(
                 "The order star of {}: shaded where |R(z)| > |e^z|, the step amplifies more than the exact flow of \
                  y' = λy. A method of order p has p + 1 sectors of each kind meeting at the origin; the solid line is the \
                  boundary of the stability region |R(z)| ≤ 1. Stability intervals: {}.",
-                phrase(&names),
-                intervals.join("; ")
+                phrase(&self.names),
+                self.intervals.join("; ")
             ),
             figure: Figure::grid("Order stars: where |R(z)| > |e^z|", panels, columns)
                 .legend(legend),
@@ -193,52 +224,75 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
                 1000.max(360 * columns as u32 + 290),
                 680.max(340 * rows as u32 + 60),
             ),
-        });
-    }
-    let (x, y) = axes();
-    let mut panel = Panel::chart(x, y).equal_scale();
-    if let [r] = &moduli[..] {
-        let inside: Vec<u8> = r
-            .iter()
-            .map(|r| u8::from(r.is_finite() && *r <= 1.0 + tol))
-            .collect();
-        panel = panel.with(window.cells(&inside, vec![None, Some(Ink::Oscillating)]));
-    }
-    panel = panel.with_all(axes_lines());
-    let mut legend = Legend::titled("|R(z)| = 1");
-    let same = twins(&moduli, |a, b| same_values(a, b));
-    for (((m, r), s), twin) in methods.iter().zip(&moduli).zip(&series).zip(&same) {
-        let (stroke, label) = twin_style(
-            Stroke::series(*s).width(2.5),
-            &m.name(),
-            twin.map(|t| names[t].as_str()),
-        );
-        for line in boundary(&window.xs, &window.ys, &stable_field(r)) {
-            panel = panel.with(Layer::line(line, stroke, m.name()));
         }
-        legend = legend.entry(label, Swatch::Line(stroke, None));
     }
-    for (l, s) in limits.iter().zip(&series) {
-        panel = panel.with_all(marks(*l, Ink::Series(*s)));
+
+    /// One panel of every method's stability boundary (a lone method's
+    /// region shaded), with the limits marked on the axes.
+    fn regions(&self) -> Plot {
+        let mut panel = self.chart();
+        if let [r] = &self.moduli[..] {
+            let inside: Vec<u8> = r
+                .iter()
+                .map(|r| u8::from(r.is_finite() && *r <= 1.0 + self.tol))
+                .collect();
+            panel = panel.with(
+                self.window
+                    .cells(&inside, vec![None, Some(Ink::Oscillating)]),
+            );
+        }
+        panel = panel.with_all(axes_lines());
+        let mut legend = Legend::titled("|R(z)| = 1");
+        let series = method_series(&self.methods);
+        let same = twins(&self.moduli, |a, b| same_values(a, b));
+        for (((m, r), s), twin) in self
+            .methods
+            .iter()
+            .zip(&self.moduli)
+            .zip(&series)
+            .zip(&same)
+        {
+            let (stroke, label) = twin_style(
+                Stroke::series(*s).width(2.5),
+                &m.name(),
+                twin.map(|t| self.names[t].as_str()),
+            );
+            for line in self.stable_boundary(r) {
+                panel = panel.with(Layer::line(line, stroke, m.name()));
+            }
+            legend = legend.entry(label, Swatch::Line(stroke, None));
+        }
+        for (l, s) in self.limits.iter().zip(&series) {
+            panel = panel.with_all(limit_marks(*l, Ink::Series(*s)));
+        }
+        if self.moduli.len() == 1 {
+            legend = legend.entry("stable: |R(z)| ≤ 1", Swatch::Fill(Ink::Oscillating));
+        }
+        legend = legend.noted(vec![
+            "on the axes: ● the real limit".into(),
+            "(δ_stable), ▲ the imaginary".into(),
+            "limit (Ω_stable)".into(),
+        ]);
+        Plot {
+            title: "Stability regions in the complex plane".into(),
+            caption: format!(
+                "Where the step does not amplify y' = λy: the boundary |R(z)| = 1 of each method's stability region in the \
+                 plane of z = Δt·λ, equal scale on both axes, from the same step code the (Ω, δ) maps use (|R(z)| = \
+                 ρ(G(|z|, −2 Re z))). On the axes the limits: {}.",
+                self.intervals.join("; ")
+            ),
+            figure: Figure::single("Stability regions |R(z)| ≤ 1", panel).legend(legend),
+            size: self.window.size(1, 1),
+        }
     }
-    if moduli.len() == 1 {
-        legend = legend.entry("stable: |R(z)| ≤ 1", Swatch::Fill(Ink::Oscillating));
-    }
-    legend = legend.noted(vec![
-        "on the axes: ● the real limit".into(),
-        "(δ_stable), ▲ the imaginary".into(),
-        "limit (Ω_stable)".into(),
-    ]);
-    Ok(Plot {
-        title: "Stability regions in the complex plane".into(),
-        caption: format!(
-            "Where the step does not amplify y' = λy: the boundary |R(z)| = 1 of each method's stability region in the \
-             plane of z = Δt·λ, equal scale on both axes, from the same step code the (Ω, δ) maps use (|R(z)| = \
-             ρ(G(|z|, −2 Re z))). On the axes the limits: {}.",
-            intervals.join("; ")
-        ),
-        figure: Figure::single("Stability regions |R(z)| ≤ 1", panel).legend(legend),
-        size: window.size(1, 1),
+}
+
+fn build(request: &Request) -> Result<Plot, PlotError> {
+    let regions = Regions::of(request)?;
+    Ok(if request.order_star {
+        regions.order_stars()
+    } else {
+        regions.regions()
     })
 }
 
