@@ -33,47 +33,30 @@ fn theory_marker(series: usize) -> Marker {
     }
 }
 
-fn build(request: &Request) -> Result<Plot, PlotError> {
-    let methods = request.methods_or(Method::seed);
-    // A coarser scan than the default: each point is a 2N × 2N eigenproblem,
-    // and the explicit methods drawn are stable on one interval [0, Ω_stable)
-    // of the imaginary axis, so no band can be stepped over.
-    let options = LimitOptions {
-        max: 10.0,
-        ladder_start: 1e-2,
-        ladder_ratio: 1.25,
-        tolerance: request.tolerance,
-    };
-    let single = LimitOptions {
-        tolerance: request.tolerance,
-        ..LimitOptions::default()
-    };
-    let limits: Vec<Limit> = methods
-        .par_iter()
-        .map(|m| omega_stable(m, &single))
-        .collect();
-    let series = method_series(&methods);
-    let finite: Vec<(&Method, f64, usize)> = methods
+/// The single-oscillator limit `omega` at the highest mode of a chain of `n`.
+fn theory(omega: f64, n: usize) -> f64 {
+    omega / Chain::new(n, 1.0, 0.0).force.highest_mode(n)
+}
+
+/// A method with a finite, positive Ω_stable and its series.
+type Finite<'a> = (&'a Method, f64, usize);
+
+/// The largest stable Δt of each chain of [`SIZES`] under `method`, against N.
+fn chain_limits(method: &Method, options: &LimitOptions) -> Vec<(f64, f64)> {
+    SIZES
         .iter()
-        .zip(&limits)
-        .zip(&series)
-        .filter_map(|((m, l), s)| l.value().filter(|w| *w > 0.0).map(|w| (m, w, *s)))
-        .collect();
-    let measured: Vec<Vec<(f64, f64)>> = finite
-        .par_iter()
-        .map(|(m, _, _)| {
-            SIZES
-                .iter()
-                .map(|&n| {
-                    let dt = chain_step_limit(*m, &Chain::new(n, 1.0, 0.0), &options)
-                        .value()
-                        .unwrap_or(f64::NAN);
-                    (n as f64, dt)
-                })
-                .collect()
+        .map(|&n| {
+            let dt = chain_step_limit(method, &Chain::new(n, 1.0, 0.0), options)
+                .value()
+                .unwrap_or(f64::NAN);
+            (n as f64, dt)
         })
-        .collect();
-    let theory = |omega: f64, n: usize| omega / Chain::new(n, 1.0, 0.0).force.highest_mode(n);
+        .collect()
+}
+
+/// The panel of each method's measured limits (lines) and the theory (dots),
+/// and the legend of the lines.
+fn chart(finite: &[Finite<'_>], measured: &[Vec<(f64, f64)>]) -> (Panel, Legend) {
     let mut panel = Panel::chart(
         Axis::linear("N particles").from(0.0),
         Axis::linear("Δt limit").from(0.0),
@@ -84,7 +67,7 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
         .map(|pts| pts.iter().map(|p| p.1).collect())
         .collect();
     let same = twins(&ys, |a, b| same_values(a, b));
-    for (((m, w, s), points), twin) in finite.iter().zip(&measured).zip(&same) {
+    for (((m, w, s), points), twin) in finite.iter().zip(measured).zip(&same) {
         let (stroke, label) = twin_style(
             Stroke::series(*s),
             &m.name(),
@@ -113,16 +96,84 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
             Swatch::Marker(Marker::of(Shape::Circle)),
         );
     }
-    let worst = finite
+    (panel, legend)
+}
+
+/// The largest relative gap between the measured limits and the theory.
+fn worst_gap(finite: &[Finite<'_>], measured: &[Vec<(f64, f64)>]) -> f64 {
+    finite
         .iter()
-        .zip(&measured)
+        .zip(measured)
         .flat_map(|((_, w, _), pts)| {
             SIZES
                 .iter()
                 .zip(pts)
                 .map(move |(&n, (_, dt))| ((dt - theory(*w, n)) / theory(*w, n)).abs())
         })
-        .fold(0.0, f64::max);
+        .fold(0.0, f64::max)
+}
+
+/// The caption: what the lines and dots are, how well they agree (`worst`),
+/// and the methods left out as stable or unstable for every Δt.
+fn caption(drawn: &[String], worst: f64, unconditional: &[String], unstable: &[String]) -> String {
+    let mut caption = if drawn.is_empty() {
+        "No method drawn has a finite, positive oscillation limit, so no chain has one either."
+            .to_string()
+    } else {
+        format!(
+            "Lines: the largest stable Δt of the whole chain of N unit masses and springs k = 1, from the eigenvalues \
+             (faer) of its 2N × 2N amplification matrix, for {}. Dots: the single-oscillator limit at the chain's \
+             highest mode, Ω_stable/ω_max with ω_max = 2√k·sin(Nπ/(2(N+1))). They agree to a relative {worst:.1e}: a \
+             coupled system is as stable as its stiffest mode.",
+            phrase(drawn)
+        )
+    };
+    if !unconditional.is_empty() {
+        caption.push_str(&format!(
+            " Not drawn, stable for every Δt: {}.",
+            phrase(unconditional)
+        ));
+    }
+    if !unstable.is_empty() {
+        caption.push_str(&format!(
+            " Not drawn, unstable for every Δt: {}.",
+            phrase(unstable)
+        ));
+    }
+    caption
+}
+
+fn build(request: &Request) -> Result<Plot, PlotError> {
+    let methods = request.methods_or(Method::seed);
+    // A coarser scan than the default: each point is a 2N × 2N eigenproblem,
+    // and the explicit methods drawn are stable on one interval [0, Ω_stable)
+    // of the imaginary axis, so no band can be stepped over.
+    let options = LimitOptions {
+        max: 10.0,
+        ladder_start: 1e-2,
+        ladder_ratio: 1.25,
+        tolerance: request.tolerance,
+    };
+    let single = LimitOptions {
+        tolerance: request.tolerance,
+        ..LimitOptions::default()
+    };
+    let limits: Vec<Limit> = methods
+        .par_iter()
+        .map(|m| omega_stable(m, &single))
+        .collect();
+    let series = method_series(&methods);
+    let finite: Vec<Finite<'_>> = methods
+        .iter()
+        .zip(&limits)
+        .zip(&series)
+        .filter_map(|((m, l), s)| l.value().filter(|w| *w > 0.0).map(|w| (m, w, *s)))
+        .collect();
+    let measured: Vec<Vec<(f64, f64)>> = finite
+        .par_iter()
+        .map(|(m, _, _)| chain_limits(m, &options))
+        .collect();
+    let (panel, mut legend) = chart(&finite, &measured);
     let drawn: Vec<String> = finite.iter().map(|(m, _, _)| m.name()).collect();
     let left_out = |pick: fn(&Limit) -> bool| -> Vec<String> {
         methods
@@ -146,30 +197,12 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
             legend = legend.entry(format!("  {n}"), Swatch::Blank);
         }
     }
-    let mut caption = if drawn.is_empty() {
-        "No method drawn has a finite, positive oscillation limit, so no chain has one either."
-            .to_string()
-    } else {
-        format!(
-            "Lines: the largest stable Δt of the whole chain of N unit masses and springs k = 1, from the eigenvalues \
-             (faer) of its 2N × 2N amplification matrix, for {}. Dots: the single-oscillator limit at the chain's \
-             highest mode, Ω_stable/ω_max with ω_max = 2√k·sin(Nπ/(2(N+1))). They agree to a relative {worst:.1e}: a \
-             coupled system is as stable as its stiffest mode.",
-            phrase(&drawn)
-        )
-    };
-    if !unconditional.is_empty() {
-        caption.push_str(&format!(
-            " Not drawn, stable for every Δt: {}.",
-            phrase(&unconditional)
-        ));
-    }
-    if !unstable.is_empty() {
-        caption.push_str(&format!(
-            " Not drawn, unstable for every Δt: {}.",
-            phrase(&unstable)
-        ));
-    }
+    let caption = caption(
+        &drawn,
+        worst_gap(&finite, &measured),
+        &unconditional,
+        &unstable,
+    );
     let figure =
         Figure::single("Chain of N springs (k = 1): largest stable Δt", panel).legend(legend);
     Ok(Plot {
