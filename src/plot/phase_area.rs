@@ -143,109 +143,86 @@ struct Moved {
     planar: bool,
 }
 
-fn build(request: &Request) -> Result<Plot, PlotError> {
-    let methods = request.methods_or(|| {
-        METHODS
-            .iter()
-            .map(|m| m.parse().expect("a built-in method"))
-            .collect()
-    });
-    let dt = request.dt.unwrap_or(DT);
-    let steps = steps_to(request.t_end.unwrap_or(T_END), dt);
-    let shots = snapshots(steps);
-    let moved: Vec<Moved> = methods
-        .par_iter()
-        .map(|m| {
-            let fail = |e: StepError| {
-                PlotError(format!(
-                    "{}'s step fails on x'' = −x at Δt = {dt}: {e} (choose another --dt)",
-                    m.name()
-                ))
-            };
-            let det = amplification_matrix(m, dt, 0.0).map_err(fail)?.det();
-            let polygons = ensemble(m, dt, &shots).map_err(fail)?;
-            let ratios = ratios(&polygons, &shots, det);
-            Ok(Moved {
-                polygons,
-                ratios,
-                det,
-                planar: m.layout().len() == 2,
-            })
-        })
-        .collect::<Result<_, PlotError>>()?;
-    // One range for every panel, from the data, so that the panels compare.
-    let reach = moved
-        .iter()
-        .flat_map(|m| m.polygons.iter().flatten())
-        .flat_map(|p| [p.0.abs(), p.1.abs()])
-        .filter(|v| v.is_finite())
-        .fold(CENTRE.0 + RADIUS, f64::max)
-        * 1.05;
-    let orbit: Vec<(f64, f64)> = (0..=200)
+/// The stroke of the centre's exact orbit.
+const ORBIT_STROKE: Stroke = Stroke::solid(Ink::Muted, 1.0);
+
+/// Moves the disc with `method` in steps of `dt`, drawn at `shots`.
+fn move_disc(method: &Method, dt: f64, shots: &[usize]) -> Result<Moved, PlotError> {
+    let fail = |e: StepError| {
+        PlotError(format!(
+            "{}'s step fails on x'' = −x at Δt = {dt}: {e} (choose another --dt)",
+            method.name()
+        ))
+    };
+    let det = amplification_matrix(method, dt, 0.0).map_err(fail)?.det();
+    let polygons = ensemble(method, dt, shots).map_err(fail)?;
+    let ratios = ratios(&polygons, shots, det);
+    Ok(Moved {
+        polygons,
+        ratios,
+        det,
+        planar: method.layout().len() == 2,
+    })
+}
+
+/// The exact orbit of the disc's centre: the unit circle, clockwise from (1, 0).
+fn orbit() -> Vec<(f64, f64)> {
+    (0..=200)
         .map(|i| {
             let a = std::f64::consts::TAU * i as f64 / 200.0;
             (a.cos(), -a.sin())
         })
-        .collect();
-    let orbit_stroke = Stroke {
-        ink: Ink::Muted,
-        width: 1.0,
-        dash: crate::figure::Dash::Solid,
-    };
-    let series = method_series(&methods);
-    let names: Vec<String> = methods.iter().map(Method::name).collect();
-    let mut legend = Legend::titled("Method");
-    let mut panels = Vec::new();
-    for ((name, m), s) in names.iter().zip(&moved).zip(&series) {
-        let stroke = Stroke::series(*s).width(1.5);
-        let mut panel = Panel::chart(
-            Axis::linear("x").range(-reach, reach),
-            Axis::linear("v").range(-reach, reach),
-        )
-        .titled(name.clone())
-        .equal_scale()
-        .with(Layer::line(
-            orbit.clone(),
-            orbit_stroke,
-            "exact orbit of the centre",
-        ));
-        for ((n, _, _), polygon) in m.ratios.iter().zip(&m.polygons) {
-            let mut closed = polygon.clone();
-            closed.push(polygon[0]);
-            panel = panel.with(Layer::line(
-                closed,
-                stroke,
-                format!("{name} after {n} steps"),
-            ));
-        }
-        let (n, measured, predicted) = *m.ratios.last().expect("snapshots");
-        panel = panel.noted(vec![
-            format!("n = {n}: area × {measured:.4}"),
-            if m.planar {
-                format!("(det G)ⁿ = {predicted:.4}")
-            } else {
-                "state beyond (x, v): no (det G)ⁿ".into()
-            },
-        ]);
-        panels.push(panel);
-        legend = legend.entry(name.clone(), Swatch::Line(stroke, None));
-    }
-    let shots_text: Vec<String> = shots.iter().map(|n| n.to_string()).collect();
-    legend = legend.entry(
+        .collect()
+}
+
+/// The panel of one method's disc at each snapshot, over the exact orbit,
+/// on both axes from `-reach` to `reach`.
+fn panel(name: &str, m: &Moved, stroke: Stroke, reach: f64) -> Panel {
+    let mut panel = Panel::chart(
+        Axis::linear("x").range(-reach, reach),
+        Axis::linear("v").range(-reach, reach),
+    )
+    .titled(name)
+    .equal_scale()
+    .with(Layer::line(
+        orbit(),
+        ORBIT_STROKE,
         "exact orbit of the centre",
-        Swatch::Line(orbit_stroke, None),
-    );
+    ));
+    for ((n, _, _), polygon) in m.ratios.iter().zip(&m.polygons) {
+        let mut closed = polygon.clone();
+        closed.push(polygon[0]);
+        panel = panel.with(Layer::line(
+            closed,
+            stroke,
+            format!("{name} after {n} steps"),
+        ));
+    }
+    let (n, measured, predicted) = *m.ratios.last().expect("snapshots");
+    panel.noted(vec![
+        format!("n = {n}: area × {measured:.4}"),
+        if m.planar {
+            format!("(det G)ⁿ = {predicted:.4}")
+        } else {
+            "state beyond (x, v): no (det G)ⁿ".into()
+        },
+    ])
+}
+
+/// The caption: the disc and the step, how each method changes the area
+/// (by det G where the state is (x, v)), and the area after `steps` steps.
+fn caption(names: &[String], moved: &[Moved], dt: f64, shots: &[usize], steps: usize) -> String {
     let by_det = |keep: fn(f64) -> bool| -> Vec<String> {
         names
             .iter()
-            .zip(&moved)
+            .zip(moved)
             .filter(|(_, m)| m.planar && keep(m.det))
             .map(|(n, _)| n.clone())
             .collect()
     };
     let beyond: Vec<String> = names
         .iter()
-        .zip(&moved)
+        .zip(moved)
         .filter(|(_, m)| !m.planar)
         .map(|(n, _)| n.clone())
         .collect();
@@ -261,7 +238,7 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
     }
     let last: Vec<String> = names
         .iter()
-        .zip(&moved)
+        .zip(moved)
         .map(|(name, m)| {
             let (_, measured, predicted) = m.ratios.last().expect("snapshots");
             if m.planar {
@@ -271,6 +248,7 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
             }
         })
         .collect();
+    let shots_text: Vec<String> = shots.iter().map(|n| n.to_string()).collect();
     let mut caption = format!(
         "A disc of oscillator states (centre (1, 0), radius {RADIUS}, {POINTS} boundary points) moved by each method's own step on \
          x'' = −x at Δt = {} and drawn after {} steps.",
@@ -292,6 +270,45 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
         ));
     }
     caption.push_str(&format!(" After {steps} steps: {}.", last.join("; ")));
+    caption
+}
+
+fn build(request: &Request) -> Result<Plot, PlotError> {
+    let methods = request.methods_or(|| {
+        METHODS
+            .iter()
+            .map(|m| m.parse().expect("a built-in method"))
+            .collect()
+    });
+    let dt = request.dt.unwrap_or(DT);
+    let steps = steps_to(request.t_end.unwrap_or(T_END), dt);
+    let shots = snapshots(steps);
+    let moved: Vec<Moved> = methods
+        .par_iter()
+        .map(|m| move_disc(m, dt, &shots))
+        .collect::<Result<_, PlotError>>()?;
+    // One range for every panel, from the data, so that the panels compare.
+    let reach = moved
+        .iter()
+        .flat_map(|m| m.polygons.iter().flatten())
+        .flat_map(|p| [p.0.abs(), p.1.abs()])
+        .filter(|v| v.is_finite())
+        .fold(CENTRE.0 + RADIUS, f64::max)
+        * 1.05;
+    let series = method_series(&methods);
+    let names: Vec<String> = methods.iter().map(Method::name).collect();
+    let mut legend = Legend::titled("Method");
+    let mut panels = Vec::new();
+    for ((name, m), s) in names.iter().zip(&moved).zip(&series) {
+        let stroke = Stroke::series(*s).width(1.5);
+        panels.push(panel(name, m, stroke, reach));
+        legend = legend.entry(name.clone(), Swatch::Line(stroke, None));
+    }
+    legend = legend.entry(
+        "exact orbit of the centre",
+        Swatch::Line(ORBIT_STROKE, None),
+    );
+    let caption = caption(&names, &moved, dt, &shots, steps);
     let columns = grid_columns(panels.len());
     let rows = panels.len().div_ceil(columns);
     let title = format!(
