@@ -309,19 +309,7 @@ fn maps_of(names: &[String], limits: &[Limits], maps: &[Map], plane: &Plane) -> 
         })
         .collect();
     let failed = maps.iter().any(|m| m.classes.contains(&FAILED));
-    let mut legend = Legend::titled("Motion under the method")
-        .entry("unstable", Swatch::Fill(Ink::Unstable))
-        .entry("stable, oscillating", Swatch::Fill(Ink::Oscillating))
-        .entry("stable, monotone", Swatch::Fill(Ink::Monotone));
-    if failed {
-        legend = legend.entry("the step fails (singular)", Swatch::Fill(Ink::Muted));
-    }
-    legend = legend
-        .entry(
-            "δ = 2Ω: exact motion",
-            Swatch::Line(Stroke::reference(), None),
-        )
-        .entry("overdamped above", Swatch::Blank);
+    let mut legend = classes_legend(failed);
     if single {
         legend = legend.noted(limit_notes(&limits[0]));
     }
@@ -333,34 +321,7 @@ fn maps_of(names: &[String], limits: &[Limits], maps: &[Map], plane: &Plane) -> 
     let columns = (names.len() as f64).sqrt().ceil() as usize;
     let rows = names.len().div_ceil(columns.max(1));
     let figure = Figure::grid(title, panels, columns).legend(legend);
-    let facts: Vec<String> = names
-        .iter()
-        .zip(limits)
-        .map(|(name, l)| {
-            format!(
-                "{name} is stable for {} (oscillation) and {} (damping), monotone for {}",
-                below("Ω", l.omega_stable),
-                below("δ", l.delta_stable),
-                below("δ", l.delta_monotone)
-            )
-        })
-        .collect();
-    let caption = format!(
-        "The (Ω, δ) = (Δt·√K, Δt·D) plane{}, each point classed by the eigenvalues of G: unstable (amplitudes grow), \
-         stable and oscillating, or stable with monotone decay. On the axes {}. Above the dashed line δ = 2Ω the exact \
-         motion is overdamped, so an oscillating method there is qualitatively wrong.{}",
-        if single {
-            String::new()
-        } else {
-            format!(" for {}", phrase(names))
-        },
-        facts.join("; "),
-        if failed {
-            " Grey: the implicit step is singular there."
-        } else {
-            ""
-        }
-    );
+    let caption = maps_caption(names, limits, failed);
     Plot {
         title: if single {
             format!("Stability map: {}", names[0])
@@ -374,6 +335,107 @@ fn maps_of(names: &[String], limits: &[Limits], maps: &[Map], plane: &Plane) -> 
             680.max(300 * rows as u32 + 80),
         ),
     }
+}
+
+/// The legend of the maps' classes (the failed step's when `failed`) and
+/// of the line δ = 2Ω.
+fn classes_legend(failed: bool) -> Legend {
+    let mut legend = Legend::titled("Motion under the method")
+        .entry("unstable", Swatch::Fill(Ink::Unstable))
+        .entry("stable, oscillating", Swatch::Fill(Ink::Oscillating))
+        .entry("stable, monotone", Swatch::Fill(Ink::Monotone));
+    if failed {
+        legend = legend.entry("the step fails (singular)", Swatch::Fill(Ink::Muted));
+    }
+    legend
+        .entry(
+            "δ = 2Ω: exact motion",
+            Swatch::Line(Stroke::reference(), None),
+        )
+        .entry("overdamped above", Swatch::Blank)
+}
+
+/// The maps' caption: what the classes are and each method's limits, with
+/// a note on the grey cells when a step `failed`.
+fn maps_caption(names: &[String], limits: &[Limits], failed: bool) -> String {
+    let facts: Vec<String> = names
+        .iter()
+        .zip(limits)
+        .map(|(name, l)| {
+            format!(
+                "{name} is stable for {} (oscillation) and {} (damping), monotone for {}",
+                below("Ω", l.omega_stable),
+                below("δ", l.delta_stable),
+                below("δ", l.delta_monotone)
+            )
+        })
+        .collect();
+    format!(
+        "The (Ω, δ) = (Δt·√K, Δt·D) plane{}, each point classed by the eigenvalues of G: unstable (amplitudes grow), \
+         stable and oscillating, or stable with monotone decay. On the axes {}. Above the dashed line δ = 2Ω the exact \
+         motion is overdamped, so an oscillating method there is qualitatively wrong.{}",
+        if names.len() == 1 {
+            String::new()
+        } else {
+            format!(" for {}", phrase(names))
+        },
+        facts.join("; "),
+        if failed {
+            " Grey: the implicit step is singular there."
+        } else {
+            ""
+        }
+    )
+}
+
+/// `legend` with the key to the overlay's lines and marks.
+fn overlay_key(legend: Legend) -> Legend {
+    let muted = |dash| Stroke {
+        ink: Ink::Muted,
+        width: 2.0,
+        dash,
+    };
+    legend
+        .entry(
+            "solid: edge of the stable region",
+            Swatch::Line(muted(Dash::Solid), None),
+        )
+        .entry(
+            "dashed: edge of the monotone region",
+            Swatch::Line(muted(Dash::Dashed), None),
+        )
+        .entry(
+            "δ = 2Ω: exact motion",
+            Swatch::Line(Stroke::reference(), None),
+        )
+        .entry("overdamped above", Swatch::Blank)
+        .noted(vec![
+            "on the axes: ▲ Ω_stable,".into(),
+            "● δ_stable, ◆ δ_monotone".into(),
+        ])
+}
+
+/// The overlay's caption: what its lines are and each method's limits.
+fn overlay_caption(names: &[String], limits: &[Limits]) -> String {
+    let facts: Vec<String> = names
+        .iter()
+        .zip(limits)
+        .map(|(name, l)| {
+            format!(
+                "{name}: Ω_stable {}, δ_stable {}, δ_monotone {}",
+                value(l.omega_stable),
+                value(l.delta_stable),
+                value(l.delta_monotone)
+            )
+        })
+        .collect();
+    format!(
+        "The boundaries of the stable region (solid) and of the monotone region (dashed) of {} in the (Ω, δ) = \
+         (Δt·√K, Δt·D) plane; each line separates where the method is stable (or monotone) from where it is not, and its limits are \
+         marked on the axes. {}.",
+        phrase(names),
+        facts.join("; ")
+    )
 }
 
 /// `Ω < 2`, `every Ω` or `no Ω > 0`.
@@ -417,53 +479,12 @@ fn overlay(methods: &[Method], limits: &[Limits], maps: &[Map], plane: &Plane, t
         marks.extend(limit_marks(l, plane, Ink::Series(*s), false));
         legend = legend.entry(m.name(), Swatch::Line(solid, None));
     }
-    let muted = |dash| Stroke {
-        ink: Ink::Muted,
-        width: 2.0,
-        dash,
-    };
-    legend = legend
-        .entry(
-            "solid: edge of the stable region",
-            Swatch::Line(muted(Dash::Solid), None),
-        )
-        .entry(
-            "dashed: edge of the monotone region",
-            Swatch::Line(muted(Dash::Dashed), None),
-        )
-        .entry(
-            "δ = 2Ω: exact motion",
-            Swatch::Line(Stroke::reference(), None),
-        )
-        .entry("overdamped above", Swatch::Blank)
-        .noted(vec![
-            "on the axes: ▲ Ω_stable,".into(),
-            "● δ_stable, ◆ δ_monotone".into(),
-        ]);
     panel = panel.with_all(marks);
-    let facts: Vec<String> = methods
-        .iter()
-        .zip(limits)
-        .map(|(m, l)| {
-            format!(
-                "{}: Ω_stable {}, δ_stable {}, δ_monotone {}",
-                m.name(),
-                value(l.omega_stable),
-                value(l.delta_stable),
-                value(l.delta_monotone)
-            )
-        })
-        .collect();
     Plot {
         title: "Stability boundaries".into(),
-        caption: format!(
-            "The boundaries of the stable region (solid) and of the monotone region (dashed) of {} in the (Ω, δ) = \
-             (Δt·√K, Δt·D) plane; each line separates where the method is stable (or monotone) from where it is not, and its limits are \
-             marked on the axes. {}.",
-            phrase(&names),
-            facts.join("; ")
-        ),
-        figure: Figure::single("Stability boundaries in the (Ω, δ) plane", panel).legend(legend),
+        caption: overlay_caption(&names, limits),
+        figure: Figure::single("Stability boundaries in the (Ω, δ) plane", panel)
+            .legend(overlay_key(legend)),
         size: (1000, 680),
     }
 }
