@@ -130,14 +130,8 @@ fn settled_median(history: &[StepRecord], d: f64, settle: f64, t_end: f64) -> f6
     settled.get(settled.len() / 2).copied().unwrap_or(f64::NAN)
 }
 
-fn figure(held: &[Held], k: f64, d: f64, t_end: f64, settle: f64) -> Plot {
-    let methods: Vec<Method> = held.iter().map(|h| h.method.clone()).collect();
-    let series = method_series(&methods);
-    let accepted: Vec<Vec<(f64, f64)>> = held
-        .iter()
-        .map(|h| chosen(&h.history, t_end).map(|s| (s.t, s.dt * d)).collect())
-        .collect();
-    // The frame holds every accepted step and every limit; rejected steps above it are arrows on its edge.
+/// The top of the frame: above every accepted step and every limit.
+fn frame_top(held: &[Held], accepted: &[Vec<(f64, f64)>]) -> f64 {
     let top = accepted
         .iter()
         .flatten()
@@ -146,44 +140,67 @@ fn figure(held: &[Held], k: f64, d: f64, t_end: f64, settle: f64) -> Plot {
         .filter(|v| v.is_finite())
         .fold(0.0, f64::max)
         * 1.1;
-    let top = if top > 0.0 { top } else { 1.0 };
-    let limit_stroke = |i: usize| Stroke::series(i).dashed(Dash::Dashed).width(1.5);
+    if top > 0.0 { top } else { 1.0 }
+}
+
+/// The dashed line of a method's δ_stable, in series `i`.
+fn limit_stroke(i: usize) -> Stroke {
+    Stroke::series(i).dashed(Dash::Dashed).width(1.5)
+}
+
+/// One method's layers in series `i`: its limit, its accepted steps
+/// `points`, and its rejected steps (arrows on the edge above `top`).
+fn method_layers(h: &Held, points: &[(f64, f64)], i: usize, d: f64, top: f64) -> Vec<Layer> {
+    let mut layers = Vec::new();
+    if let Some(limit) = h.delta_stable {
+        layers.push(Layer::HLine {
+            y: limit,
+            stroke: limit_stroke(i),
+        });
+    }
+    layers.push(Layer::line(
+        points.to_vec(),
+        Stroke::series(i),
+        h.method.name(),
+    ));
+    let marker = Marker {
+        shape: REJECTED,
+        size: 5.0,
+        ink: Ink::Series(i),
+    };
+    let rejected: Vec<(f64, f64)> = h
+        .history
+        .iter()
+        .filter(|s| !s.accepted && s.t > 0.0)
+        .map(|s| (s.t, s.dt * d))
+        .collect();
+    layers.push(Layer::Points {
+        points: rejected.iter().copied().filter(|p| p.1 <= top).collect(),
+        marker,
+        label: format!("{} rejected steps", h.method.name()),
+    });
+    layers.extend(
+        rejected
+            .iter()
+            .filter(|p| p.1 > top)
+            .map(|p| Layer::mark((p.0, f64::INFINITY), marker, "")),
+    );
+    layers
+}
+
+fn figure(held: &[Held], k: f64, d: f64, t_end: f64, settle: f64) -> Plot {
+    let methods: Vec<Method> = held.iter().map(|h| h.method.clone()).collect();
+    let series = method_series(&methods);
+    let accepted: Vec<Vec<(f64, f64)>> = held
+        .iter()
+        .map(|h| chosen(&h.history, t_end).map(|s| (s.t, s.dt * d)).collect())
+        .collect();
+    // The frame holds every accepted step and every limit; rejected steps above it are arrows on its edge.
+    let top = frame_top(held, &accepted);
     let mut layers = Vec::new();
     let mut legend = Legend::titled("Method (settled Δt·D)");
     for ((h, points), &i) in held.iter().zip(&accepted).zip(&series) {
-        if let Some(limit) = h.delta_stable {
-            layers.push(Layer::HLine {
-                y: limit,
-                stroke: limit_stroke(i),
-            });
-        }
-        layers.push(Layer::line(
-            points.clone(),
-            Stroke::series(i),
-            h.method.name(),
-        ));
-        let marker = Marker {
-            shape: REJECTED,
-            size: 5.0,
-            ink: Ink::Series(i),
-        };
-        let rejected: Vec<(f64, f64)> = h
-            .history
-            .iter()
-            .filter(|s| !s.accepted && s.t > 0.0)
-            .map(|s| (s.t, s.dt * d))
-            .collect();
-        layers.push(Layer::Points {
-            points: rejected.iter().copied().filter(|p| p.1 <= top).collect(),
-            marker,
-            label: format!("{} rejected steps", h.method.name()),
-        });
-        layers.extend(
-            rejected
-                .iter()
-                .filter(|p| p.1 > top)
-                .map(|p| Layer::mark((p.0, f64::INFINITY), marker, "")),
-        );
+        layers.extend(method_layers(h, points, i, d, top));
         legend = legend.entry(
             format!("{} ({:.4})", h.method.name(), h.median),
             Swatch::Line(Stroke::series(i), None),
