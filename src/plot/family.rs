@@ -252,9 +252,33 @@ fn unbounded_marker(ink: Ink) -> Marker {
     }
 }
 
-/// The four panels against the first parameter, one curve per value of the others.
-pub fn chart(family: &Family, omega: f64, members: &[Member]) -> Plot {
-    let first = &family.parameters[0];
+/// A member's value of one charted quantity.
+type Value = fn(&Member) -> f64;
+
+/// The charted quantities: panel title, axis label and value.
+const QUANTITIES: [(&str, &str, Value); 4] = [
+    ("ρ∞", "ρ∞", |m| m.rho_infinity.unwrap_or(f64::NAN)),
+    (
+        "Ω_stable (an arrow on the top edge: unbounded)",
+        "Ω_stable",
+        |m| m.omega_stable.value().unwrap_or(f64::NAN),
+    ),
+    ("period error at Ω", "(T̄ − T) / T", |m| {
+        m.period_error.unwrap_or(f64::NAN)
+    }),
+    ("damping ratio at Ω", "ξ̄ = −ln ρ / θ", |m| {
+        m.damping_ratio.unwrap_or(f64::NAN)
+    }),
+];
+
+/// A member's first parameter: the charts' horizontal axis.
+fn first_value(m: &Member) -> f64 {
+    m.parameters[0].1
+}
+
+/// Members grouped by the values of all but the first parameter, each group
+/// labelled by them, in the order they first appear.
+fn groups<'a>(family: &Family, members: &'a [Member]) -> Vec<(String, Vec<&'a Member>)> {
     let mut groups: Vec<(String, Vec<&Member>)> = Vec::new();
     for m in members {
         let label = family.parameters[1..]
@@ -268,161 +292,186 @@ pub fn chart(family: &Family, omega: f64, members: &[Member]) -> Plot {
             None => groups.push((label, vec![m])),
         }
     }
+    groups
+}
+
+/// The charts of one family: its members grouped into curves.
+struct Charts<'a> {
+    family: &'a Family,
+    omega: f64,
+    members: &'a [Member],
+    groups: Vec<(String, Vec<&'a Member>)>,
+    /// How many members have an unbounded Ω_stable.
+    unbounded: usize,
+}
+
+impl Charts<'_> {
+    /// The panel of quantity `q` of [`QUANTITIES`], a curve per group.
+    fn panel(&self, q: usize) -> Panel {
+        let (title, label, value) = QUANTITIES[q];
+        let title = if q >= 2 {
+            format!("{title} = {}", decimals4(self.omega))
+        } else {
+            title.to_string()
+        };
+        let y = if q == 1 && self.unbounded > 0 && self.unbounded < self.members.len() {
+            // Room above the highest finite limit for the arrows of the unbounded.
+            let top = self
+                .members
+                .iter()
+                .filter_map(|m| m.omega_stable.value())
+                .fold(0.0, f64::max);
+            Axis::linear(label).range(0.0, 1.25 * top)
+        } else if q < 2 {
+            Axis::linear(label).from(0.0)
+        } else {
+            Axis::linear(label)
+        };
+        let mut panel =
+            Panel::chart(Axis::linear(self.family.parameters[0].symbol), y).titled(title);
+        if q >= 2 {
+            panel = panel.with(Layer::HLine {
+                y: 0.0,
+                stroke: Stroke::reference(),
+            });
+        }
+        for (i, (group, ms)) in self.groups.iter().enumerate() {
+            let points = ms.iter().map(|m| (first_value(m), value(m))).collect();
+            panel = panel.with(Layer::line_with_markers(
+                points,
+                Stroke::series(i),
+                Marker::series(i),
+                group.clone(),
+            ));
+            if q == 1 {
+                for m in ms.iter().filter(|m| m.omega_stable == Limit::Unbounded) {
+                    panel = panel.with(Layer::mark(
+                        (first_value(m), f64::INFINITY),
+                        unbounded_marker(Ink::Series(i)),
+                        "",
+                    ));
+                }
+            }
+        }
+        if q == 1 && self.unbounded == self.members.len() {
+            panel = panel.noted(vec!["unbounded for every member".into()]);
+        }
+        panel
+    }
+
+    /// The legend: a line per group, the arrow of an unbounded Ω_stable and a
+    /// note on where ρ∞ is drawn.
+    fn legend(&self) -> Legend {
+        let many = self.groups.len() > 1;
+        let mut legend = Legend::titled(if many { self.family.name } else { "" });
+        for (i, (group, _)) in self.groups.iter().enumerate() {
+            legend = legend.entry(
+                group.clone(),
+                Swatch::Line(Stroke::series(i), Some(Marker::series(i))),
+            );
+        }
+        if self.unbounded > 0 {
+            legend = legend
+                .entry(
+                    "Ω_stable unbounded:",
+                    Swatch::Marker(unbounded_marker(Ink::Foreground)),
+                )
+                .entry("an arrow on the top edge", Swatch::Blank);
+        }
+        if self.members.iter().any(|m| m.rho_infinity.is_none()) {
+            legend = legend.noted(vec![
+                "ρ∞ only where the member".into(),
+                "is stable for every Δt".into(),
+            ]);
+        }
+        legend
+    }
+
+    /// The caption: the family's range, what the panels show, and how the
+    /// unbounded limits and the missing ρ∞ are drawn.
+    fn caption(&self) -> String {
+        let (family, members) = (self.family, self.members);
+        let (lo, hi) = members
+            .iter()
+            .map(first_value)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            });
+        let mut facts = Vec::new();
+        if self.unbounded > 0 {
+            facts.push(format!(
+                "Ω_stable is unbounded for {} of the {} members, drawn as arrows on the top edge of its panel, not as values",
+                self.unbounded,
+                members.len()
+            ));
+        }
+        if members.iter().any(|m| m.rho_infinity.is_none()) {
+            facts.push(
+                "ρ∞ is drawn only for members stable for every Δt (the others are unstable as Ω → ∞)"
+                    .into(),
+            );
+        }
+        let curves = if self.groups.len() > 1 {
+            format!(
+                ", one curve per {}",
+                family.parameters[1..]
+                    .iter()
+                    .map(|p| p.symbol)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        } else {
+            String::new()
+        };
+        format!(
+            "The {} family across {} from {} to {} ({} members{curves}): ρ∞, the spectral radius as Ω → ∞; the oscillation \
+             limit Ω_stable on x'' = −Kx; and the period error and algorithmic damping ratio of the principal pair at \
+             Ω = Δt·√K = {}.{}",
+            family.name,
+            family.parameters[0].symbol,
+            decimals4(lo),
+            decimals4(hi),
+            members.len(),
+            decimals4(self.omega),
+            if facts.is_empty() {
+                String::new()
+            } else {
+                format!(" {}.", capitalised(&facts.join("; ")))
+            }
+        )
+    }
+}
+
+/// The four panels against the first parameter, one curve per value of the others.
+pub fn chart(family: &Family, omega: f64, members: &[Member]) -> Plot {
+    let mut groups = groups(family, members);
     // One curve: it is the family; the values the others keep go in the title.
     let fixed = if groups.len() == 1 {
         std::mem::replace(&mut groups[0].0, family.name.to_string())
     } else {
         String::new()
     };
-    let x = |m: &Member| m.parameters[0].1;
-    type Value = fn(&Member) -> f64;
-    let quantities: [(&str, &str, Value); 4] = [
-        ("ρ∞", "ρ∞", |m| m.rho_infinity.unwrap_or(f64::NAN)),
-        (
-            "Ω_stable (an arrow on the top edge: unbounded)",
-            "Ω_stable",
-            |m| m.omega_stable.value().unwrap_or(f64::NAN),
-        ),
-        ("period error at Ω", "(T̄ − T) / T", |m| {
-            m.period_error.unwrap_or(f64::NAN)
-        }),
-        ("damping ratio at Ω", "ξ̄ = −ln ρ / θ", |m| {
-            m.damping_ratio.unwrap_or(f64::NAN)
-        }),
-    ];
-    let unbounded = members
-        .iter()
-        .filter(|m| m.omega_stable == Limit::Unbounded)
-        .count();
-    let panels: Vec<Panel> = quantities
-        .iter()
-        .enumerate()
-        .map(|(q, (title, label, value))| {
-            let title = if q >= 2 {
-                format!("{title} = {}", decimals4(omega))
-            } else {
-                title.to_string()
-            };
-            let y = if q == 1 && unbounded > 0 && unbounded < members.len() {
-                // Room above the highest finite limit for the arrows of the unbounded.
-                let top = members
-                    .iter()
-                    .filter_map(|m| m.omega_stable.value())
-                    .fold(0.0, f64::max);
-                Axis::linear(*label).range(0.0, 1.25 * top)
-            } else if q < 2 {
-                Axis::linear(*label).from(0.0)
-            } else {
-                Axis::linear(*label)
-            };
-            let mut panel = Panel::chart(Axis::linear(first.symbol), y).titled(title);
-            if q >= 2 {
-                panel = panel.with(Layer::HLine {
-                    y: 0.0,
-                    stroke: Stroke::reference(),
-                });
-            }
-            for (i, (group, ms)) in groups.iter().enumerate() {
-                let points = ms.iter().map(|m| (x(m), value(m))).collect();
-                panel = panel.with(Layer::line_with_markers(
-                    points,
-                    Stroke::series(i),
-                    Marker::series(i),
-                    group.clone(),
-                ));
-                if q == 1 {
-                    for m in ms.iter().filter(|m| m.omega_stable == Limit::Unbounded) {
-                        panel = panel.with(Layer::mark(
-                            (x(m), f64::INFINITY),
-                            unbounded_marker(Ink::Series(i)),
-                            "",
-                        ));
-                    }
-                }
-            }
-            if q == 1 && unbounded == members.len() {
-                panel = panel.noted(vec!["unbounded for every member".into()]);
-            }
-            panel
-        })
-        .collect();
-    let mut legend = Legend::titled(if groups.len() > 1 { family.name } else { "" });
-    for (i, (group, _)) in groups.iter().enumerate() {
-        legend = legend.entry(
-            group.clone(),
-            Swatch::Line(Stroke::series(i), Some(Marker::series(i))),
-        );
-    }
-    if unbounded > 0 {
-        legend = legend
-            .entry(
-                "Ω_stable unbounded:",
-                Swatch::Marker(unbounded_marker(Ink::Foreground)),
-            )
-            .entry("an arrow on the top edge", Swatch::Blank);
-    }
-    if members.iter().any(|m| m.rho_infinity.is_none()) {
-        legend = legend.noted(vec![
-            "ρ∞ only where the member".into(),
-            "is stable for every Δt".into(),
-        ]);
-    }
-    let (lo, hi) = members
-        .iter()
-        .map(x)
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-            (lo.min(v), hi.max(v))
-        });
-    let mut facts = Vec::new();
-    if unbounded > 0 {
-        facts.push(format!(
-            "Ω_stable is unbounded for {unbounded} of the {} members, drawn as arrows on the top edge of its panel, not as values",
-            members.len()
-        ));
-    }
-    if members.iter().any(|m| m.rho_infinity.is_none()) {
-        facts.push(
-            "ρ∞ is drawn only for members stable for every Δt (the others are unstable as Ω → ∞)"
-                .into(),
-        );
-    }
-    let curves = if groups.len() > 1 {
-        format!(
-            ", one curve per {}",
-            family.parameters[1..]
-                .iter()
-                .map(|p| p.symbol)
-                .collect::<Vec<_>>()
-                .join(", ")
-        )
-    } else {
-        String::new()
+    let charts = Charts {
+        family,
+        omega,
+        members,
+        groups,
+        unbounded: members
+            .iter()
+            .filter(|m| m.omega_stable == Limit::Unbounded)
+            .count(),
     };
-    let caption = format!(
-        "The {} family across {} from {} to {} ({} members{curves}): ρ∞, the spectral radius as Ω → ∞; the oscillation \
-         limit Ω_stable on x'' = −Kx; and the period error and algorithmic damping ratio of the principal pair at \
-         Ω = Δt·√K = {}.{}",
-        family.name,
-        first.symbol,
-        decimals4(lo),
-        decimals4(hi),
-        members.len(),
-        decimals4(omega),
-        if facts.is_empty() {
-            String::new()
-        } else {
-            format!(" {}.", capitalised(&facts.join("; ")))
-        }
-    );
+    let panels: Vec<Panel> = (0..QUANTITIES.len()).map(|q| charts.panel(q)).collect();
+    let first = family.parameters[0].symbol;
     let title = if fixed.is_empty() {
-        format!("{} across {}", family.name, first.symbol)
+        format!("{} across {first}", family.name)
     } else {
-        format!("{} across {} ({fixed})", family.name, first.symbol)
+        format!("{} across {first} ({fixed})", family.name)
     };
     Plot {
         title: title.clone(),
-        caption,
-        figure: Figure::grid(title, panels, 2).legend(legend),
+        caption: charts.caption(),
+        figure: Figure::grid(title, panels, 2).legend(charts.legend()),
         size: (1200, 900),
     }
 }
@@ -445,88 +494,134 @@ const UNSTABLE: u8 = 0;
 const CONDITIONAL: u8 = 1;
 const UNCONDITIONAL: u8 = 2;
 
-/// Ω_stable over the plane of a two-parameter family's parameters.
-fn plane(request: &Request) -> Result<Plot, PlotError> {
-    let (family, axes) = grid(request, true)?;
-    if family.parameters.len() != 2 {
-        return Err(PlotError(format!(
-            "--plane draws a two-parameter family over both parameters, and {} has one ({}): leave out --plane, or give --family newmark",
-            family.name, family.parameters[0].key
-        )));
+/// The stroke of the lines of constant Ω_crit.
+const ISO: Stroke = Stroke::solid(Ink::Foreground, 1.5);
+
+/// The stroke of the edges of Newmark's unconditionally stable wedge.
+const EDGE: Stroke = Stroke {
+    ink: Ink::Foreground,
+    width: 3.0,
+    dash: crate::figure::Dash::Dashed,
+};
+
+/// Each marked member its own shape, in turn.
+const SHAPES: [Shape; 4] = [
+    Shape::Circle,
+    Shape::Square,
+    Shape::Triangle,
+    Shape::Diamond,
+];
+
+/// A two-parameter family's Ω_stable sampled over the plane of its parameters.
+struct PlaneGrid {
+    family: Family,
+    /// The first parameter's values (columns).
+    xs: Vec<f64>,
+    /// The second parameter's values (rows).
+    ys: Vec<f64>,
+    /// Ω_stable at every node, row by row.
+    limits: Vec<Limit>,
+}
+
+impl PlaneGrid {
+    /// The family asked for, its plane's values and Ω_stable at each node;
+    /// an error unless it has two parameters, each over a range.
+    fn of(request: &Request) -> Result<PlaneGrid, PlotError> {
+        let (family, mut axes) = grid(request, true)?;
+        if family.parameters.len() != 2 {
+            return Err(PlotError(format!(
+                "--plane draws a two-parameter family over both parameters, and {} has one ({}): leave out --plane, or give --family newmark",
+                family.name, family.parameters[0].key
+            )));
+        }
+        let (ys, xs) = (axes.pop().expect("two axes"), axes.pop().expect("two axes"));
+        if xs.len() < 2 || ys.len() < 2 {
+            return Err(PlotError(format!(
+                "--plane needs a range of both {} and {}: give A:B with A < B",
+                family.parameters[0].key, family.parameters[1].key
+            )));
+        }
+        // A coarser scan than the default (1e-8 by 2 %): Newmark's stable set on
+        // the undamped oscillator is one interval [0, Ω_crit) (closed form,
+        // 1/√(γ/2 − β)), so no band can be stepped over.
+        let options = LimitOptions {
+            max: PLANE_MAX,
+            tolerance: request.tolerance,
+            ladder_start: 1e-3,
+            ladder_ratio: 1.05,
+        };
+        let nodes: Vec<Method> = ys
+            .iter()
+            .flat_map(|y| {
+                xs.iter()
+                    .map(|x| family.spec(&[*x, *y]))
+                    .collect::<Vec<_>>()
+            })
+            .map(|spec| {
+                spec.parse()
+                    .map_err(|e: crate::method::SpecError| PlotError(e.0))
+            })
+            .collect::<Result<_, _>>()?;
+        let limits: Vec<Limit> = nodes
+            .par_iter()
+            .map(|m| omega_stable(m, &options))
+            .collect();
+        Ok(PlaneGrid {
+            family,
+            xs,
+            ys,
+            limits,
+        })
     }
-    let (xs, ys) = (&axes[0], &axes[1]);
-    if xs.len() < 2 || ys.len() < 2 {
-        return Err(PlotError(format!(
-            "--plane needs a range of both {} and {}: give A:B with A < B",
-            family.parameters[0].key, family.parameters[1].key
-        )));
+
+    /// The upper ends of both ranges.
+    fn highs(&self) -> (f64, f64) {
+        (self.xs[self.xs.len() - 1], self.ys[self.ys.len() - 1])
     }
-    // A coarser scan than the default (1e-8 by 2 %): Newmark's stable set on
-    // the undamped oscillator is one interval [0, Ω_crit) (closed form,
-    // 1/√(γ/2 − β)), so no band can be stepped over.
-    let options = LimitOptions {
-        max: PLANE_MAX,
-        tolerance: request.tolerance,
-        ladder_start: 1e-3,
-        ladder_ratio: 1.05,
-    };
-    let spec = |x: f64, y: f64| family.spec(&[x, y]);
-    let nodes: Vec<Method> = ys
-        .iter()
-        .flat_map(|y| xs.iter().map(|x| spec(*x, *y)).collect::<Vec<_>>())
-        .map(|spec| {
-            spec.parse()
-                .map_err(|e: crate::method::SpecError| PlotError(e.0))
-        })
-        .collect::<Result<_, _>>()?;
-    let limits: Vec<Limit> = nodes
-        .par_iter()
-        .map(|m| omega_stable(m, &options))
-        .collect();
-    let classes: Vec<u8> = limits
-        .iter()
-        .map(|l| match l {
-            Limit::Unbounded => UNCONDITIONAL,
-            Limit::Finite(0.0) => UNSTABLE,
-            Limit::Finite(_) => CONDITIONAL,
-        })
-        .collect();
-    let (bx, gy) = (&family.parameters[0], &family.parameters[1]);
-    let x_axis = Axis::linear(bx.symbol).range(xs[0], xs[xs.len() - 1]);
-    let y_axis = Axis::linear(gy.symbol).range(ys[0], ys[ys.len() - 1]);
-    let mut panel = Panel::chart(x_axis, y_axis).with(Layer::Cells {
-        x_edges: cell_edges(xs),
-        y_edges: cell_edges(ys),
-        classes,
-        fills: vec![
-            Some(Ink::Unstable),
-            Some(Ink::Oscillating),
-            Some(Ink::Monotone),
-        ],
-    });
-    let iso = Stroke {
-        ink: Ink::Foreground,
-        width: 1.5,
-        dash: crate::figure::Dash::Solid,
-    };
-    // The lowest stable sample of each column: level lines end there (below,
-    // the field is continued upwards only to keep the lines off the region's edge).
-    let lowest: Vec<Option<f64>> = (0..xs.len())
-        .map(|i| {
-            (0..ys.len())
-                .find(|j| limits[j * xs.len() + i] != Limit::Finite(0.0))
-                .map(|j| ys[j])
-        })
-        .collect();
-    let dx = (xs[xs.len() - 1] - xs[0]) / (xs.len() - 1) as f64;
-    let in_stable = |(x, y): (f64, f64)| {
-        let i = (((x - xs[0]) / dx).round() as usize).min(xs.len() - 1);
-        lowest[i].is_some_and(|g| y >= g - 1e-9 * (1.0 + g.abs()))
-    };
-    let mut drawn_levels = Vec::new();
-    for level in LEVELS {
-        let field = level_field(&limits, xs.len(), level);
-        let lines: Vec<Vec<(f64, f64)>> = boundary(xs, ys, &field)
+
+    /// The cells of the plane, classed unstable, conditionally or
+    /// unconditionally stable.
+    fn cells(&self) -> Layer {
+        let classes: Vec<u8> = self
+            .limits
+            .iter()
+            .map(|l| match l {
+                Limit::Unbounded => UNCONDITIONAL,
+                Limit::Finite(0.0) => UNSTABLE,
+                Limit::Finite(_) => CONDITIONAL,
+            })
+            .collect();
+        Layer::Cells {
+            x_edges: cell_edges(&self.xs),
+            y_edges: cell_edges(&self.ys),
+            classes,
+            fills: vec![
+                Some(Ink::Unstable),
+                Some(Ink::Oscillating),
+                Some(Ink::Monotone),
+            ],
+        }
+    }
+
+    /// The line of Ω_crit = `level`, cut (NaN) where it leaves the stable part of the plane.
+    fn level_lines(&self, level: f64) -> Vec<Vec<(f64, f64)>> {
+        let (xs, ys) = (&self.xs, &self.ys);
+        // The lowest stable sample of each column: level lines end there (below,
+        // the field is continued upwards only to keep the lines off the region's edge).
+        let lowest: Vec<Option<f64>> = (0..xs.len())
+            .map(|i| {
+                (0..ys.len())
+                    .find(|j| self.limits[j * xs.len() + i] != Limit::Finite(0.0))
+                    .map(|j| ys[j])
+            })
+            .collect();
+        let dx = (xs[xs.len() - 1] - xs[0]) / (xs.len() - 1) as f64;
+        let in_stable = |(x, y): (f64, f64)| {
+            let i = (((x - xs[0]) / dx).round() as usize).min(xs.len() - 1);
+            lowest[i].is_some_and(|g| y >= g - 1e-9 * (1.0 + g.abs()))
+        };
+        let field = level_field(&self.limits, xs.len(), level);
+        boundary(xs, ys, &field)
             .into_iter()
             .map(|line| {
                 line.into_iter()
@@ -540,135 +635,168 @@ fn plane(request: &Request) -> Result<Plot, PlotError> {
                     .collect::<Vec<_>>()
             })
             .filter(|line| line.iter().filter(|p| p.0.is_finite()).count() > 1)
-            .collect();
-        if lines.is_empty() {
-            continue;
-        }
-        drawn_levels.push(level);
-        let label = format!("Ω_crit = {}", decimals4(level));
-        for line in &lines {
-            // The label three quarters along the line, where the lines are apart.
-            let finite: Vec<(f64, f64)> =
-                line.iter().copied().filter(|p| p.0.is_finite()).collect();
-            let at = finite[finite.len() * 3 / 4];
-            panel = panel
-                .with(Layer::line(line.clone(), iso, label.clone()))
-                .with(Layer::Text {
-                    at: (at.0 + 0.01 * (xs[xs.len() - 1] - xs[0]), at.1),
+            .collect()
+    }
+
+    /// The labelled lines of each of [`LEVELS`] that crosses the stable
+    /// part of the plane, and those levels.
+    fn level_layers(&self) -> (Vec<Layer>, Vec<f64>) {
+        let mut layers = Vec::new();
+        let mut drawn = Vec::new();
+        let width = self.highs().0 - self.xs[0];
+        for level in LEVELS {
+            let lines = self.level_lines(level);
+            if lines.is_empty() {
+                continue;
+            }
+            drawn.push(level);
+            let label = format!("Ω_crit = {}", decimals4(level));
+            for line in &lines {
+                // The label three quarters along the line, where the lines are apart.
+                let finite: Vec<(f64, f64)> =
+                    line.iter().copied().filter(|p| p.0.is_finite()).collect();
+                let at = finite[finite.len() * 3 / 4];
+                layers.push(Layer::line(line.clone(), ISO, label.clone()));
+                layers.push(Layer::Text {
+                    at: (at.0 + 0.01 * width, at.1),
                     text: decimals4(level),
                     anchor: Anchor::Start,
                 });
+            }
         }
+        (layers, drawn)
     }
-    let newmark = family.name == "newmark";
-    let edge = Stroke {
-        ink: Ink::Foreground,
-        width: 3.0,
-        dash: crate::figure::Dash::Dashed,
-    };
-    let (x_hi, y_hi) = (xs[xs.len() - 1], ys[ys.len() - 1]);
-    if newmark {
-        // The unconditionally stable wedge 2β ≥ γ ≥ 1/2.
+
+    /// The edges γ = 1/2 and γ = 2β of the unconditionally stable wedge
+    /// 2β ≥ γ ≥ 1/2, inside the plane.
+    fn wedge(&self) -> [Layer; 2] {
+        let (x_hi, y_hi) = self.highs();
         let corner = (0.25, 0.5);
         let end = x_hi.min(0.5 * y_hi);
-        panel = panel
-            .with(Layer::line(
-                vec![corner, (x_hi.max(0.25), 0.5)],
-                edge,
-                "γ = 1/2",
-            ))
-            .with(Layer::line(vec![corner, (end, 2.0 * end)], edge, "γ = 2β"));
+        [
+            Layer::line(vec![corner, (x_hi.max(0.25), 0.5)], EDGE, "γ = 1/2"),
+            Layer::line(vec![corner, (end, 2.0 * end)], EDGE, "γ = 2β"),
+        ]
     }
-    let named: Vec<Method> = request
-        .methods_or(Method::seed)
-        .into_iter()
-        .filter(|m| match m {
-            Method::Newmark(n) => {
-                newmark && (xs[0]..=x_hi).contains(&n.beta) && (ys[0]..=y_hi).contains(&n.gamma)
+
+    /// The Newmark members of `methods` inside the plane, each with its
+    /// (β, γ) and its own marker.
+    fn marked(&self, methods: Vec<Method>) -> Vec<(String, (f64, f64), Marker)> {
+        let (x_hi, y_hi) = self.highs();
+        let named: Vec<Method> = methods
+            .into_iter()
+            .filter(|m| match m {
+                Method::Newmark(n) => {
+                    (self.xs[0]..=x_hi).contains(&n.beta) && (self.ys[0]..=y_hi).contains(&n.gamma)
+                }
+                _ => false,
+            })
+            .collect();
+        named
+            .iter()
+            .zip(method_series(&named))
+            .enumerate()
+            .filter_map(|(k, (m, s))| match m {
+                Method::Newmark(n) => Some((
+                    m.name(),
+                    (n.beta, n.gamma),
+                    Marker {
+                        shape: SHAPES[k % SHAPES.len()],
+                        size: 6.0,
+                        ink: Ink::Series(s),
+                    },
+                )),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// The caption: the plane and its sampling, the levels `drawn`, Newmark's
+    /// theory (when `newmark`) and the members marked (`names`).
+    fn caption(&self, drawn: &[f64], newmark: bool, names: &[String]) -> String {
+        let (bx, gy) = (&self.family.parameters[0], &self.family.parameters[1]);
+        let (x_hi, y_hi) = self.highs();
+        let theory = if newmark {
+            " Below γ = 1/2 every member amplifies; inside the dashed wedge 2β ≥ γ ≥ 1/2 every member is stable for \
+             every Δt; between them Ω_crit = 1/√(γ/2 − β) (Hughes 1987, §9.1), so the lines of constant Ω_crit are the \
+             straight lines γ = 2β + 2/Ω_crit², and on γ = 1/2 the limit is 1/√(1/4 − β)."
+        } else {
+            ""
+        };
+        format!(
+            "The oscillation limit Ω_crit of every {} member over {} ∈ [{}, {}] and {} ∈ [{}, {}], found by the limit search \
+             at {} × {} points (above {} counted as unbounded); the lines of constant Ω_crit are drawn at {}.{theory}{}",
+            self.family.name,
+            bx.symbol,
+            decimals4(self.xs[0]),
+            decimals4(x_hi),
+            gy.symbol,
+            decimals4(self.ys[0]),
+            decimals4(y_hi),
+            self.xs.len(),
+            self.ys.len(),
+            decimals4(PLANE_MAX),
+            phrase(&drawn.iter().map(|l| decimals4(*l)).collect::<Vec<_>>()),
+            if names.is_empty() {
+                String::new()
+            } else {
+                format!(" Marked: {}.", phrase(names))
             }
-            _ => false,
-        })
-        .collect();
-    // Each member its own colour and shape, named in the legend.
-    const SHAPES: [Shape; 4] = [
-        Shape::Circle,
-        Shape::Square,
-        Shape::Triangle,
-        Shape::Diamond,
-    ];
-    let members: Vec<(String, (f64, f64), Marker)> = named
-        .iter()
-        .zip(method_series(&named))
-        .enumerate()
-        .filter_map(|(k, (m, s))| match m {
-            Method::Newmark(n) => Some((
-                m.name(),
-                (n.beta, n.gamma),
-                Marker {
-                    shape: SHAPES[k % SHAPES.len()],
-                    size: 6.0,
-                    ink: Ink::Series(s),
-                },
-            )),
-            _ => None,
-        })
-        .collect();
-    // Marks, not points: not clipped, so a member on the frame shows whole.
-    for (_, at, marker) in &members {
-        panel = panel.with(Layer::mark(*at, *marker, ""));
+        )
     }
+}
+
+/// The plane's legend: its classes, the levels (when any are `drawn`), the
+/// wedge (when `newmark`) and the marked members.
+fn plane_legend(drawn: bool, newmark: bool, members: &[(String, (f64, f64), Marker)]) -> Legend {
     let mut legend = Legend::titled("Ω_crit = Δt·√K limit")
         .entry("unstable for every Δt", Swatch::Fill(Ink::Unstable))
         .entry("stable for Ω < Ω_crit", Swatch::Fill(Ink::Oscillating))
         .entry("stable for every Δt", Swatch::Fill(Ink::Monotone));
-    if !drawn_levels.is_empty() {
-        legend = legend.entry("Ω_crit = const (labelled)", Swatch::Line(iso, None));
+    if drawn {
+        legend = legend.entry("Ω_crit = const (labelled)", Swatch::Line(ISO, None));
     }
     if newmark {
-        legend = legend.entry("2β ≥ γ ≥ 1/2 (theory)", Swatch::Line(edge, None));
+        legend = legend.entry("2β ≥ γ ≥ 1/2 (theory)", Swatch::Line(EDGE, None));
     }
-    for (name, _, marker) in &members {
+    for (name, _, marker) in members {
         legend = legend.entry(name.clone(), Swatch::Marker(*marker));
     }
-    let names: Vec<String> = members.iter().map(|m| m.0.clone()).collect();
-    let theory = if newmark {
-        " Below γ = 1/2 every member amplifies; inside the dashed wedge 2β ≥ γ ≥ 1/2 every member is stable for \
-         every Δt; between them Ω_crit = 1/√(γ/2 − β) (Hughes 1987, §9.1), so the lines of constant Ω_crit are the \
-         straight lines γ = 2β + 2/Ω_crit², and on γ = 1/2 the limit is 1/√(1/4 − β)."
+    legend
+}
+
+/// Ω_stable over the plane of a two-parameter family's parameters.
+fn plane(request: &Request) -> Result<Plot, PlotError> {
+    let grid = PlaneGrid::of(request)?;
+    let (xs, ys) = (&grid.xs, &grid.ys);
+    let (bx, gy) = (&grid.family.parameters[0], &grid.family.parameters[1]);
+    let (x_hi, y_hi) = grid.highs();
+    let x_axis = Axis::linear(bx.symbol).range(xs[0], x_hi);
+    let y_axis = Axis::linear(gy.symbol).range(ys[0], y_hi);
+    let (levels, drawn_levels) = grid.level_layers();
+    let mut panel = Panel::chart(x_axis, y_axis)
+        .with(grid.cells())
+        .with_all(levels);
+    let newmark = grid.family.name == "newmark";
+    let members = if newmark {
+        panel = panel.with_all(grid.wedge());
+        grid.marked(request.methods_or(Method::seed))
     } else {
-        ""
+        Vec::new()
     };
-    let caption = format!(
-        "The oscillation limit Ω_crit of every {} member over {} ∈ [{}, {}] and {} ∈ [{}, {}], found by the limit search \
-         at {} × {} points (above {} counted as unbounded); the lines of constant Ω_crit are drawn at {}.{theory}{}",
-        family.name,
-        bx.symbol,
-        decimals4(xs[0]),
-        decimals4(x_hi),
-        gy.symbol,
-        decimals4(ys[0]),
-        decimals4(y_hi),
-        xs.len(),
-        ys.len(),
-        decimals4(PLANE_MAX),
-        phrase(
-            &drawn_levels
-                .iter()
-                .map(|l| decimals4(*l))
-                .collect::<Vec<_>>()
-        ),
-        if names.is_empty() {
-            String::new()
-        } else {
-            format!(" Marked: {}.", phrase(&names))
-        }
-    );
+    // Marks, not points: not clipped, so a member on the frame shows whole.
+    for (_, at, marker) in &members {
+        panel = panel.with(Layer::mark(*at, *marker, ""));
+    }
+    let legend = plane_legend(!drawn_levels.is_empty(), newmark, &members);
+    let names: Vec<String> = members.iter().map(|m| m.0.clone()).collect();
+    let caption = grid.caption(&drawn_levels, newmark, &names);
     let title = format!(
         "{}: Ω_crit = Δt·√K limit over ({}, {})",
-        family.name, bx.symbol, gy.symbol
+        grid.family.name, bx.symbol, gy.symbol
     );
     Ok(Plot {
-        title: format!("The {} family", family.name),
+        title: format!("The {} family", grid.family.name),
         caption,
         figure: Figure::single(title, panel).legend(legend),
         size: (1000, 760),
