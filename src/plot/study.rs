@@ -238,6 +238,77 @@ impl WorkStudy {
         }
     }
 
+    /// The finite, positive (cost, error) of the runs of `points` that did
+    /// not diverge, in cost order.
+    fn xy(&self, points: &[WorkPoint]) -> Vec<(f64, f64)> {
+        let o = &self.options;
+        let mut v: Vec<(f64, f64)> = points
+            .iter()
+            .filter(|p| !p.diverged)
+            .filter_map(|p| Some((o.cost.of(p), o.error.of(p)?)))
+            .filter(|(x, y)| x.is_finite() && y.is_finite() && *x > 0.0 && *y > 0.0)
+            .collect();
+        v.sort_by(|a, b| a.0.total_cmp(&b.0));
+        v
+    }
+
+    /// The series drawn of a method's runs `s` in series colour `i`; its
+    /// label says fixed or adaptive when the figure is `mixed`.
+    fn method_measured(&self, s: &WorkSeries, i: usize, mixed: bool) -> Measured {
+        let name = s.method.name();
+        let (stroke, marker) = styled(i, if s.adaptive { ADAPTIVE } else { FIXED });
+        let label = match (mixed, s.adaptive) {
+            (false, _) => name.clone(),
+            (true, false) => format!("{name} (fixed Δt)"),
+            (true, true) => format!("{name} (adaptive)"),
+        };
+        Measured {
+            name,
+            label,
+            stroke,
+            marker,
+            points: self.xy(&s.points),
+            fixed: !s.adaptive,
+            diverged: s.points.iter().filter(|p| p.diverged).count(),
+        }
+    }
+
+    /// Every peer series' name and runs, in the peer set's order.
+    fn peer_series(&self) -> Vec<(String, Vec<WorkPoint>)> {
+        self.options
+            .peers
+            .iter()
+            .flat_map(|p| {
+                p.set
+                    .series()
+                    .into_iter()
+                    .map(|name| (name.clone(), p.set.work_points(&name)))
+            })
+            .collect()
+    }
+
+    /// The series drawn of the `k`-th peer series, `name` with `points`.
+    fn peer_measured(&self, k: usize, name: &str, points: &[WorkPoint]) -> Measured {
+        let (ink, dash) = PEERS[k % PEERS.len()];
+        Measured {
+            name: name.to_string(),
+            label: format!("{name} {ELSEWHERE}"),
+            stroke: Stroke {
+                ink,
+                width: 2.0,
+                dash,
+            },
+            marker: Marker {
+                shape: PEER_SHAPE,
+                size: MARKER_SIZE + 1.0,
+                ink,
+            },
+            points: self.xy(points),
+            fixed: false,
+            diverged: 0,
+        }
+    }
+
     /// The figure of `series` (what [`run`](Self::run) returned).
     pub fn plot(&self, series: &[WorkSeries]) -> Plot {
         let o = &self.options;
@@ -250,73 +321,18 @@ impl WorkStudy {
         let colours = method_series(&methods);
         let colour = |m: &Method| colours[methods.iter().position(|x| x == m).unwrap_or(0)];
         let mixed = o.peers.is_some() || series.iter().any(|s| s.adaptive);
-        let xy = |points: &[WorkPoint]| -> Vec<(f64, f64)> {
-            let mut v: Vec<(f64, f64)> = points
-                .iter()
-                .filter(|p| !p.diverged)
-                .filter_map(|p| Some((o.cost.of(p), o.error.of(p)?)))
-                .filter(|(x, y)| x.is_finite() && y.is_finite() && *x > 0.0 && *y > 0.0)
-                .collect();
-            v.sort_by(|a, b| a.0.total_cmp(&b.0));
-            v
-        };
         let mut measured = Vec::new();
         let mut spreads = Vec::new();
         for s in series {
-            let name = s.method.name();
-            let (dash, shape) = if s.adaptive { ADAPTIVE } else { FIXED };
             let i = colour(&s.method);
-            let label = match (mixed, s.adaptive) {
-                (false, _) => name.clone(),
-                (true, false) => format!("{name} (fixed Δt)"),
-                (true, true) => format!("{name} (adaptive)"),
-            };
-            measured.push(Measured {
-                name,
-                label,
-                stroke: Stroke::series(i).dashed(dash),
-                marker: Marker {
-                    shape,
-                    size: MARKER_SIZE,
-                    ink: Ink::Series(i),
-                },
-                points: xy(&s.points),
-                fixed: !s.adaptive,
-                diverged: s.points.iter().filter(|p| p.diverged).count(),
-            });
+            measured.push(self.method_measured(s, i, mixed));
             if o.cost == CostKind::Seconds {
                 spreads.extend(spread_bands(&s.points, o.error, Ink::Series(i)));
             }
         }
-        let peer_series: Vec<(String, Vec<WorkPoint>)> = o
-            .peers
-            .iter()
-            .flat_map(|p| {
-                p.set
-                    .series()
-                    .into_iter()
-                    .map(|name| (name.clone(), p.set.work_points(&name)))
-            })
-            .collect();
+        let peer_series = self.peer_series();
         for (k, (name, points)) in peer_series.iter().enumerate() {
-            let (ink, dash) = PEERS[k % PEERS.len()];
-            measured.push(Measured {
-                name: name.clone(),
-                label: format!("{name} {ELSEWHERE}"),
-                stroke: Stroke {
-                    ink,
-                    width: 2.0,
-                    dash,
-                },
-                marker: Marker {
-                    shape: PEER_SHAPE,
-                    size: MARKER_SIZE + 1.0,
-                    ink,
-                },
-                points: xy(points),
-                fixed: false,
-                diverged: 0,
-            });
+            measured.push(self.peer_measured(k, name, points));
         }
         let drawn = measured_layers(&measured, Legend::titled("Method"));
         let mut legend = drawn.legend;
@@ -370,12 +386,46 @@ impl WorkStudy {
         )
     }
 
+    /// The caption: what is measured against what, how the steps are
+    /// chosen, the slopes, and notes on twins, exact runs, divergence,
+    /// symplectic methods, the orbit and the peers.
     fn caption(
         &self,
         measured: &[Measured],
         twins: &[Option<usize>],
         peers: &[(String, Vec<WorkPoint>)],
     ) -> String {
+        let mut s = self.axes_sentence();
+        s += &self.steps_sentences();
+        s += &self.slopes_sentences(measured);
+        s += &on_one_line(measured, twins);
+        s += &exact_sentence(measured);
+        let diverged: Vec<String> = measured
+            .iter()
+            .filter(|m| m.diverged > 0)
+            .map(|m| format!("{} ({} of its runs)", m.name, m.diverged))
+            .collect();
+        if !diverged.is_empty() {
+            s += &format!(" Diverged runs are left out: {}.", phrase(&diverged));
+        }
+        s += &self.symplectic_sentence(measured);
+        let o = &self.options;
+        if let BuiltinScene::Orbit(orbit) = &self.scene
+            && !o.adaptive.is_empty()
+            && !self.fixed.is_empty()
+        {
+            let e = orbit.eccentricity;
+            s += &format!(
+                " The force varies by (1 + e)²/(1 − e)² = {} between perihelion and aphelion: fixed steps are sized for the perihelion everywhere, adaptive ones only there.",
+                short(((1.0 + e) / (1.0 - e)).powi(2))
+            );
+        }
+        s += &self.peers_sentences(measured, peers);
+        s
+    }
+
+    /// The caption's first sentence: which error against which cost.
+    fn axes_sentence(&self) -> String {
         let o = &self.options;
         let error = match o.error {
             ErrorKind::Final => "Position error at the end |x − x_exact|∞",
@@ -389,14 +439,20 @@ impl WorkStudy {
                 o.repeats
             ),
         };
-        let mut s = format!(
+        format!(
             "{error} on {} over {} against {cost}: lower left is better.",
             scene_phrase(&self.scene),
             span_with_time(&self.scene, self.t_end),
-        );
+        )
+    }
+
+    /// How the fixed steps and the adaptive tolerances are chosen and drawn.
+    fn steps_sentences(&self) -> String {
+        let o = &self.options;
         let styled = |(dash, shape): (Dash, Shape)| {
             format!("{} with {}", dash_name(dash), shape_name(shape))
         };
+        let mut s = String::new();
         if !self.fixed.is_empty() {
             s += &format!(
                 " Fixed steps ({}): {} Δt from {} down by √2.",
@@ -421,6 +477,13 @@ impl WorkStudy {
                 }
             );
         }
+        s
+    }
+
+    /// The least-squares slopes of the fixed-step lines, and why a final
+    /// error after whole periods can fall faster than the order.
+    fn slopes_sentences(&self, measured: &[Measured]) -> String {
+        let o = &self.options;
         let slopes: Vec<String> = measured
             .iter()
             .filter(|m| m.fixed)
@@ -434,84 +497,91 @@ impl WorkStudy {
                 (above.len() >= 3).then(|| format!("{} {}", m.name, signed(log_slope(&above))))
             })
             .collect();
-        if !slopes.is_empty() {
-            s += &format!(
-                " Least-squares slopes of the fixed-step lines (log error on log cost, errors above {ROUND_OFF:e}): {}{}.",
-                phrase(&slopes),
-                if o.cost == CostKind::Evaluations {
-                    "; the evaluations grow as 1/Δt, so an error of order p in Δt falls with slope −p"
-                } else {
-                    ""
-                }
-            );
-            if o.error == ErrorKind::Final && whole_periods(&self.scene, self.t_end).is_some() {
-                s += " After a whole number of periods phase errors partly cancel, so a final error can fall faster than \
-                      the method's order (the convergence figures use the largest error over the run).";
-            }
+        if slopes.is_empty() {
+            return String::new();
         }
-        s += &on_one_line(measured, twins);
-        s += &exact_sentence(measured);
-        let diverged: Vec<String> = measured
-            .iter()
-            .filter(|m| m.diverged > 0)
-            .map(|m| format!("{} ({} of its runs)", m.name, m.diverged))
-            .collect();
-        if !diverged.is_empty() {
-            s += &format!(" Diverged runs are left out: {}.", phrase(&diverged));
-        }
-        if o.error == ErrorKind::Energy {
-            let (symplectic, other): (Vec<&Measured>, Vec<&Measured>) =
-                measured.iter().filter(|m| m.fixed).partition(|m| {
-                    self.fixed
-                        .iter()
-                        .any(|f| f.name() == m.name && f.info().symplectic)
-                });
-            if !symplectic.is_empty() && !other.is_empty() {
-                s += &format!(
-                    " Symplectic, so that a modified energy is conserved and the energy error stays bounded: {}; not \
-                     symplectic, so that nothing bounds it: {}.",
-                    phrase(&names(&symplectic)),
-                    phrase(&names(&other)),
-                );
-            }
-        }
-        if let BuiltinScene::Orbit(orbit) = &self.scene
-            && !o.adaptive.is_empty()
-            && !self.fixed.is_empty()
-        {
-            let e = orbit.eccentricity;
-            s += &format!(
-                " The force varies by (1 + e)²/(1 − e)² = {} between perihelion and aphelion: fixed steps are sized for the perihelion everywhere, adaptive ones only there.",
-                short(((1.0 + e) / (1.0 - e)).powi(2))
-            );
-        }
-        if let Some(p) = &o.peers {
-            let styles: Vec<String> = (0..peers.len().min(PEERS.len()))
-                .map(|k| dash_name(PEERS[k].1).to_string())
-                .collect();
-            let named: Vec<String> = peers.iter().map(|(n, _)| n.clone()).collect();
-            s += &format!(
-                " Black and grey, {} with {} ({ELSEWHERE}): {}, measured elsewhere on this scene ({}, {}), read from {}.",
-                phrase(&styles),
-                shape_name(PEER_SHAPE),
-                phrase(&named),
-                p.set.machine,
-                p.set.date,
-                p.file
-            );
-            let drawn = |name: &str| measured.iter().any(|m| m.name == name);
-            if named.iter().any(|n| n.ends_with("RK45")) && drawn("dopri5") {
-                s += " RK45 is the same Dormand–Prince pair as dopri5.";
-            }
-            if named.iter().any(|n| n.ends_with("DOP853")) {
-                s += " DOP853 is Hairer's eighth-order pair.";
-            }
+        let mut s = format!(
+            " Least-squares slopes of the fixed-step lines (log error on log cost, errors above {ROUND_OFF:e}): {}{}.",
+            phrase(&slopes),
             if o.cost == CostKind::Evaluations {
-                s += " Evaluations are deterministic and compare across machines; wall times measured elsewhere do not.";
+                "; the evaluations grow as 1/Δt, so an error of order p in Δt falls with slope −p"
+            } else {
+                ""
             }
+        );
+        if o.error == ErrorKind::Final && whole_periods(&self.scene, self.t_end).is_some() {
+            s += " After a whole number of periods phase errors partly cancel, so a final error can fall faster than \
+                  the method's order (the convergence figures use the largest error over the run).";
         }
         s
     }
+
+    /// On the energy error: which fixed-step methods are symplectic (their
+    /// error stays bounded) and which are not, when both are drawn.
+    fn symplectic_sentence(&self, measured: &[Measured]) -> String {
+        if self.options.error != ErrorKind::Energy {
+            return String::new();
+        }
+        let (symplectic, other): (Vec<&Measured>, Vec<&Measured>) =
+            measured.iter().filter(|m| m.fixed).partition(|m| {
+                self.fixed
+                    .iter()
+                    .any(|f| f.name() == m.name && f.info().symplectic)
+            });
+        if symplectic.is_empty() || other.is_empty() {
+            return String::new();
+        }
+        format!(
+            " Symplectic, so that a modified energy is conserved and the energy error stays bounded: {}; not \
+             symplectic, so that nothing bounds it: {}.",
+            phrase(&names(&symplectic)),
+            phrase(&names(&other)),
+        )
+    }
+
+    /// How the peers are drawn, where they come from, and what they are.
+    fn peers_sentences(&self, measured: &[Measured], peers: &[(String, Vec<WorkPoint>)]) -> String {
+        let o = &self.options;
+        let Some(p) = &o.peers else {
+            return String::new();
+        };
+        let styles: Vec<String> = (0..peers.len().min(PEERS.len()))
+            .map(|k| dash_name(PEERS[k].1).to_string())
+            .collect();
+        let named: Vec<String> = peers.iter().map(|(n, _)| n.clone()).collect();
+        let mut s = format!(
+            " Black and grey, {} with {} ({ELSEWHERE}): {}, measured elsewhere on this scene ({}, {}), read from {}.",
+            phrase(&styles),
+            shape_name(PEER_SHAPE),
+            phrase(&named),
+            p.set.machine,
+            p.set.date,
+            p.file
+        );
+        let drawn = |name: &str| measured.iter().any(|m| m.name == name);
+        if named.iter().any(|n| n.ends_with("RK45")) && drawn("dopri5") {
+            s += " RK45 is the same Dormand–Prince pair as dopri5.";
+        }
+        if named.iter().any(|n| n.ends_with("DOP853")) {
+            s += " DOP853 is Hairer's eighth-order pair.";
+        }
+        if o.cost == CostKind::Evaluations {
+            s += " Evaluations are deterministic and compare across machines; wall times measured elsewhere do not.";
+        }
+        s
+    }
+}
+
+/// The stroke and marker of series colour `i` in the `(dash, shape)` style.
+fn styled(i: usize, (dash, shape): (Dash, Shape)) -> (Stroke, Marker) {
+    (
+        Stroke::series(i).dashed(dash),
+        Marker {
+            shape,
+            size: MARKER_SIZE,
+            ink: Ink::Series(i),
+        },
+    )
 }
 
 fn names(of: &[&Measured]) -> Vec<String> {
@@ -582,7 +652,7 @@ pub fn convergence_plot(scene: &BuiltinScene, methods: &[Method], results: &[Con
         .zip(results)
         .zip(&colours)
         .map(|((m, r), &i)| {
-            let (dash, shape) = FIXED;
+            let (stroke, marker) = styled(i, FIXED);
             let name = m.name();
             let label = match r.order {
                 Some(p) if p.is_finite() => format!("{name} ({p:.2})"),
@@ -590,12 +660,8 @@ pub fn convergence_plot(scene: &BuiltinScene, methods: &[Method], results: &[Con
             };
             Measured {
                 label,
-                stroke: Stroke::series(i).dashed(dash),
-                marker: Marker {
-                    shape,
-                    size: MARKER_SIZE,
-                    ink: Ink::Series(i),
-                },
+                stroke,
+                marker,
                 points: r
                     .points
                     .iter()
