@@ -81,6 +81,46 @@ fn legend_width(legend: &Legend, w: f64) -> f64 {
     (widest + 28.0).clamp(150.0, 0.4 * w)
 }
 
+/// A legend entry's swatch from `x`, centred on the height `mid`.
+fn draw_swatch(svg: &mut Svg, swatch: Swatch, x: f64, mid: f64) {
+    match swatch {
+        Swatch::Line(stroke, marker) => {
+            svg.polyline(&[(x, mid), (x + SWATCH, mid)], &stroke, "swatch");
+            if let Some(m) = marker {
+                svg.marker((x + SWATCH / 2.0, mid), &m);
+            }
+        }
+        Swatch::Fill(ink) => svg.rect(
+            Rect {
+                x,
+                y: mid - 7.0,
+                w: SWATCH,
+                h: 14.0,
+            },
+            ink,
+            "swatch",
+        ),
+        Swatch::Marker(m) => svg.marker((x + SWATCH / 2.0, mid), &m),
+        Swatch::Blank => {}
+    }
+}
+
+/// How many of a legend's `entries` fit in `room`, and the height of a row.
+fn legend_rows(entries: usize, room: f64) -> (usize, f64) {
+    let row = if entries == 0 {
+        LEGEND_ROW
+    } else {
+        (room / entries as f64).clamp(LEGEND_ROW_MIN, LEGEND_ROW)
+    };
+    let fits = if entries as f64 * row <= room {
+        entries
+    } else {
+        // Keep a row to say how many were left out.
+        ((room / row) as usize).saturating_sub(1)
+    };
+    (fits, row)
+}
+
 fn draw_legend(svg: &mut Svg, legend: &Legend, area: Rect) {
     svg.open("legend");
     let x = area.x + 8.0;
@@ -99,40 +139,10 @@ fn draw_legend(svg: &mut Svg, legend: &Legend, area: Rect) {
     let notes = legend.notes.len() as f64 * 20.0 + if legend.notes.is_empty() { 0.0 } else { 14.0 };
     let room = (area.bottom() - y - notes - 8.0).max(0.0);
     let entries = legend.entries.len();
-    let row = if entries == 0 {
-        LEGEND_ROW
-    } else {
-        (room / entries as f64).clamp(LEGEND_ROW_MIN, LEGEND_ROW)
-    };
-    let fits = if entries as f64 * row <= room {
-        entries
-    } else {
-        // Keep a row to say how many were left out.
-        ((room / row) as usize).saturating_sub(1)
-    };
+    let (fits, row) = legend_rows(entries, room);
     for e in &legend.entries[..fits] {
         y += row;
-        let mid = y - 0.35 * LEGEND_PX;
-        match e.swatch {
-            Swatch::Line(stroke, marker) => {
-                svg.polyline(&[(x, mid), (x + SWATCH, mid)], &stroke, "swatch");
-                if let Some(m) = marker {
-                    svg.marker((x + SWATCH / 2.0, mid), &m);
-                }
-            }
-            Swatch::Fill(ink) => svg.rect(
-                Rect {
-                    x,
-                    y: mid - 7.0,
-                    w: SWATCH,
-                    h: 14.0,
-                },
-                ink,
-                "swatch",
-            ),
-            Swatch::Marker(m) => svg.marker((x + SWATCH / 2.0, mid), &m),
-            Swatch::Blank => {}
-        }
+        draw_swatch(svg, e.swatch, x, y - 0.35 * LEGEND_PX);
         svg.text(
             (x + SWATCH + 8.0, y),
             &e.label,
@@ -232,34 +242,29 @@ fn axis_range(axis: &Axis, over: Option<(f64, f64)>, data: Vec<f64>) -> ((f64, f
     (range_of(axis.scale, min, max, data.into_iter()), fixed)
 }
 
-fn draw_panel(svg: &mut Svg, panel: &Panel, cell: Rect, options: &RenderOptions, k: usize) {
-    svg.open("panel");
-    let mut top = cell.y + 6.0;
-    if !panel.title.is_empty() {
+/// The lines of a panel without axes, from `top` down the cell.
+fn draw_text_lines(svg: &mut Svg, lines: &[String], cell: Rect, top: f64) {
+    for (i, line) in lines.iter().enumerate() {
         svg.text(
-            (cell.x + cell.w / 2.0, top + PANEL_TITLE_PX),
-            &panel.title,
-            PANEL_TITLE_PX,
-            Anchor::Middle,
+            (cell.x + 24.0, top + 30.0 + 22.0 * i as f64),
+            line,
+            LEGEND_PX,
+            Anchor::Start,
             Ink::Foreground,
-            "panel-title",
+            "note",
         );
-        top += PANEL_TITLE_PX + 8.0;
     }
-    if !panel.axes {
-        for (i, line) in panel.notes.iter().enumerate() {
-            svg.text(
-                (cell.x + 24.0, top + 30.0 + 22.0 * i as f64),
-                line,
-                LEGEND_PX,
-                Anchor::Start,
-                Ink::Foreground,
-                "note",
-            );
-        }
-        svg.close();
-        return;
-    }
+}
+
+/// The plot area of a chart in `cell` below `top`, and the ranges of its
+/// axes; with equal scale the free range widens (or, both ranges fixed, the
+/// plot area shrinks) so that a unit is as long on both axes.
+fn plot_area(
+    panel: &Panel,
+    cell: Rect,
+    top: f64,
+    options: &RenderOptions,
+) -> (Rect, (f64, f64), (f64, f64)) {
     let (x_range, x_fixed) = axis_range(&panel.x, options.x_range, extent(panel, |p| p.0, true));
     let (y_range, y_fixed) = axis_range(&panel.y, options.y_range, extent(panel, |p| p.1, false));
     // The plot's height does not depend on the tick labels' width: the
@@ -300,6 +305,55 @@ fn draw_panel(svg: &mut Svg, panel: &Panel, cell: Rect, options: &RenderOptions,
             _ => x_range = widen(x_range, uy * plot.w),
         }
     }
+    (plot, x_range, y_range)
+}
+
+/// The panel's notes in a faded box at the plot's lower left.
+fn draw_notes(svg: &mut Svg, notes: &[String], plot: Rect) {
+    let lines = notes.len() as f64;
+    let widest = notes
+        .iter()
+        .map(|n| text_width(n, TICK_PX))
+        .fold(0.0, f64::max);
+    let boxed = Rect {
+        x: plot.x + 6.0,
+        y: plot.bottom() - 6.0 - 18.0 * lines - 6.0,
+        w: widest + 12.0,
+        h: 18.0 * lines + 6.0,
+    };
+    svg.rect_faded(boxed);
+    for (i, note) in notes.iter().enumerate() {
+        svg.text(
+            (boxed.x + 6.0, boxed.y + 17.0 + 18.0 * i as f64),
+            note,
+            TICK_PX,
+            Anchor::Start,
+            Ink::Foreground,
+            "note",
+        );
+    }
+}
+
+fn draw_panel(svg: &mut Svg, panel: &Panel, cell: Rect, options: &RenderOptions, k: usize) {
+    svg.open("panel");
+    let mut top = cell.y + 6.0;
+    if !panel.title.is_empty() {
+        svg.text(
+            (cell.x + cell.w / 2.0, top + PANEL_TITLE_PX),
+            &panel.title,
+            PANEL_TITLE_PX,
+            Anchor::Middle,
+            Ink::Foreground,
+            "panel-title",
+        );
+        top += PANEL_TITLE_PX + 8.0;
+    }
+    if !panel.axes {
+        draw_text_lines(svg, &panel.notes, cell, top);
+        svg.close();
+        return;
+    }
+    let (plot, x_range, y_range) = plot_area(panel, cell, top, options);
     let x_axis = x_axis(panel.x.scale, x_range, plot.w);
     let y_axis = Drawn::new(panel.y.scale, y_range, y_tick_target(plot.h));
     let map = Map {
@@ -324,29 +378,7 @@ fn draw_panel(svg: &mut Svg, panel: &Panel, cell: Rect, options: &RenderOptions,
     svg.close();
     draw_axes(svg, &map, panel);
     if !panel.notes.is_empty() {
-        let lines = panel.notes.len() as f64;
-        let widest = panel
-            .notes
-            .iter()
-            .map(|n| text_width(n, TICK_PX))
-            .fold(0.0, f64::max);
-        let boxed = Rect {
-            x: plot.x + 6.0,
-            y: plot.bottom() - 6.0 - 18.0 * lines - 6.0,
-            w: widest + 12.0,
-            h: 18.0 * lines + 6.0,
-        };
-        svg.rect_faded(boxed);
-        for (i, note) in panel.notes.iter().enumerate() {
-            svg.text(
-                (boxed.x + 6.0, boxed.y + 17.0 + 18.0 * i as f64),
-                note,
-                TICK_PX,
-                Anchor::Start,
-                Ink::Foreground,
-                "note",
-            );
-        }
+        draw_notes(svg, &panel.notes, plot);
     }
     svg.close();
 }
@@ -486,29 +518,130 @@ fn draw_axes(svg: &mut Svg, map: &Map<'_>, panel: &Panel) {
     svg.close();
 }
 
+/// A line through `points`, clipped to the plot, with `marker` on each
+/// point inside it.
+fn draw_line(
+    svg: &mut Svg,
+    map: &Map<'_>,
+    points: &[(f64, f64)],
+    stroke: &Stroke,
+    marker: Option<&Marker>,
+    label: &str,
+) {
+    let p = map.plot;
+    svg.open_labelled("series", label);
+    let pixels: Vec<(f64, f64)> = points.iter().map(|q| map.px(*q)).collect();
+    for piece in clip_polyline(&pixels, p) {
+        svg.polyline(&piece, stroke, "line");
+    }
+    if let Some(m) = marker {
+        for q in &pixels {
+            if q.0.is_finite() && q.1.is_finite() && p.contains(*q) {
+                svg.marker(*q, m);
+            }
+        }
+    }
+    svg.close();
+}
+
+/// Cells between the edges, filled by class; a run of equal cells in a row
+/// is one rectangle.
+fn draw_cells(
+    svg: &mut Svg,
+    map: &Map<'_>,
+    x_edges: &[f64],
+    y_edges: &[f64],
+    classes: &[u8],
+    fills: &[Option<Ink>],
+) {
+    let p = map.plot;
+    // Edges on whole pixels: neighbours share an edge exactly, and
+    // drawn without anti-aliasing no seam shows between them.
+    let nx = x_edges.len().saturating_sub(1);
+    let xs: Vec<f64> = x_edges.iter().map(|x| map.px_x(*x).round()).collect();
+    let plot = Rect {
+        x: p.x.round(),
+        y: p.y.round(),
+        w: p.right().round() - p.x.round(),
+        h: p.bottom().round() - p.y.round(),
+    };
+    svg.open_crisp("cells");
+    for (j, row) in classes.chunks(nx.max(1)).enumerate() {
+        let (Some(y0), Some(y1)) = (y_edges.get(j), y_edges.get(j + 1)) else {
+            break;
+        };
+        let (top, bottom) = (map.px_y(*y1).round(), map.px_y(*y0).round());
+        let mut i = 0;
+        while i < row.len() {
+            let class = row[i];
+            let mut end = i + 1;
+            while end < row.len() && row[end] == class {
+                end += 1;
+            }
+            if let Some(Some(ink)) = fills.get(class as usize)
+                && bottom > top
+            {
+                let cell = Rect {
+                    x: xs[i],
+                    y: top,
+                    w: xs[end] - xs[i],
+                    h: bottom - top,
+                };
+                if let Some(cell) = intersect(cell, plot) {
+                    svg.rect(cell, *ink, "cell");
+                }
+            }
+            i = end;
+        }
+    }
+    svg.close();
+}
+
+/// A marker at `at` (an arrow on the top edge where `at` is above the
+/// plot), with its text beside it.
+fn draw_mark(svg: &mut Svg, map: &Map<'_>, at: (f64, f64), marker: &Marker, text: &str) {
+    let p = map.plot;
+    let above = at.1 == f64::INFINITY;
+    let (x, y) = if above {
+        (map.px_x(at.0), p.y + marker.size + 2.0)
+    } else {
+        map.px(at)
+    };
+    if !(x.is_finite() && y.is_finite() && p.contains((x, y))) {
+        return;
+    }
+    let marker = if above {
+        Marker {
+            shape: Shape::ArrowUp,
+            ..*marker
+        }
+    } else {
+        *marker
+    };
+    svg.marker((x, y), &marker);
+    if !text.is_empty() {
+        // Right of and above the marker, moved left where it would leave the plot.
+        let width = text_width(text, TICK_PX);
+        let tx = if x + 8.0 + width > p.right() {
+            (x - 8.0 - width).max(p.x + 2.0)
+        } else {
+            x + 8.0
+        };
+        let ty = (y - 8.0).max(p.y + TICK_PX);
+        svg.text_boxed((tx, ty), text, TICK_PX);
+    }
+}
+
 fn draw_layer(svg: &mut Svg, map: &Map<'_>, layer: &Layer) {
     let p = map.plot;
+    let inside = |q: (f64, f64)| q.0.is_finite() && q.1.is_finite() && p.contains(q);
     match layer {
         Layer::Line {
             points,
             stroke,
             marker,
             label,
-        } => {
-            svg.open_labelled("series", label);
-            let pixels: Vec<(f64, f64)> = points.iter().map(|q| map.px(*q)).collect();
-            for piece in clip_polyline(&pixels, p) {
-                svg.polyline(&piece, stroke, "line");
-            }
-            if let Some(m) = marker {
-                for q in &pixels {
-                    if q.0.is_finite() && q.1.is_finite() && p.contains(*q) {
-                        svg.marker(*q, m);
-                    }
-                }
-            }
-            svg.close();
-        }
+        } => draw_line(svg, map, points, stroke, marker.as_ref(), label),
         Layer::Points {
             points,
             marker,
@@ -517,7 +650,7 @@ fn draw_layer(svg: &mut Svg, map: &Map<'_>, layer: &Layer) {
             svg.open_labelled("points", label);
             for q in points {
                 let q = map.px(*q);
-                if q.0.is_finite() && q.1.is_finite() && p.contains(q) {
+                if inside(q) {
                     svg.marker(q, marker);
                 }
             }
@@ -528,51 +661,7 @@ fn draw_layer(svg: &mut Svg, map: &Map<'_>, layer: &Layer) {
             y_edges,
             classes,
             fills,
-        } => {
-            // Edges on whole pixels: neighbours share an edge exactly, and
-            // drawn without anti-aliasing no seam shows between them.
-            let nx = x_edges.len().saturating_sub(1);
-            let xs: Vec<f64> = x_edges.iter().map(|x| map.px_x(*x).round()).collect();
-            svg.open_crisp("cells");
-            for (j, row) in classes.chunks(nx.max(1)).enumerate() {
-                let (Some(y0), Some(y1)) = (y_edges.get(j), y_edges.get(j + 1)) else {
-                    break;
-                };
-                let (top, bottom) = (map.px_y(*y1).round(), map.px_y(*y0).round());
-                let mut i = 0;
-                while i < row.len() {
-                    let class = row[i];
-                    let mut end = i + 1;
-                    while end < row.len() && row[end] == class {
-                        end += 1;
-                    }
-                    if let Some(Some(ink)) = fills.get(class as usize)
-                        && bottom > top
-                    {
-                        let plot = Rect {
-                            x: p.x.round(),
-                            y: p.y.round(),
-                            w: p.right().round() - p.x.round(),
-                            h: p.bottom().round() - p.y.round(),
-                        };
-                        let cell = intersect(
-                            Rect {
-                                x: xs[i],
-                                y: top,
-                                w: xs[end] - xs[i],
-                                h: bottom - top,
-                            },
-                            plot,
-                        );
-                        if let Some(cell) = cell {
-                            svg.rect(cell, *ink, "cell");
-                        }
-                    }
-                    i = end;
-                }
-            }
-            svg.close();
-        }
+        } => draw_cells(svg, map, x_edges, y_edges, classes, fills),
         Layer::Band { x, y, fill } => {
             let (x0, x1) = x.map_or((p.x, p.right()), |(a, b)| (map.px_x(a), map.px_x(b)));
             let (y1, y0) = y.map_or((p.y, p.bottom()), |(a, b)| (map.px_y(b), map.px_y(a)));
@@ -598,40 +687,10 @@ fn draw_layer(svg: &mut Svg, map: &Map<'_>, layer: &Layer) {
                 svg.polyline(&[(x, p.y), (x, p.bottom())], stroke, "reference");
             }
         }
-        Layer::Mark { at, marker, text } => {
-            let above = at.1 == f64::INFINITY;
-            let (x, y) = if above {
-                (map.px_x(at.0), p.y + marker.size + 2.0)
-            } else {
-                map.px(*at)
-            };
-            if !(x.is_finite() && y.is_finite() && p.contains((x, y))) {
-                return;
-            }
-            let marker = if above {
-                Marker {
-                    shape: Shape::ArrowUp,
-                    ..*marker
-                }
-            } else {
-                *marker
-            };
-            svg.marker((x, y), &marker);
-            if !text.is_empty() {
-                // Right of and above the marker, moved left where it would leave the plot.
-                let width = text_width(text, TICK_PX);
-                let tx = if x + 8.0 + width > p.right() {
-                    (x - 8.0 - width).max(p.x + 2.0)
-                } else {
-                    x + 8.0
-                };
-                let ty = (y - 8.0).max(p.y + TICK_PX);
-                svg.text_boxed((tx, ty), text, TICK_PX);
-            }
-        }
+        Layer::Mark { at, marker, text } => draw_mark(svg, map, *at, marker, text),
         Layer::Text { at, text, anchor } => {
             let q = map.px(*at);
-            if q.0.is_finite() && q.1.is_finite() && p.contains(q) {
+            if inside(q) {
                 svg.text(q, text, TICK_PX, *anchor, Ink::Foreground, "label");
             }
         }
