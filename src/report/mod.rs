@@ -126,12 +126,31 @@ pub struct Entry {
     pub request: Request,
 }
 
+impl Entry {
+    /// The figure `file`, drawn by the plot kind called `kind` with `request`.
+    fn new(file: impl Into<String>, kind: &str, request: Request) -> Entry {
+        Entry {
+            file: file.into(),
+            kind: plot::kind(kind).expect("a registered kind"),
+            request,
+        }
+    }
+}
+
+/// The methods named, when they are; else `default` (empty: the kind's own).
+fn named_or(options: &ReportOptions, default: Vec<Method>) -> Vec<Method> {
+    if options.methods_named {
+        options.methods.clone()
+    } else {
+        default
+    }
+}
+
 /// The report's figures drawn by plot kinds, in index order: a map per
 /// method, then the response charts against Ω, the complex-plane regions and
 /// the structural-dynamics charts against Δt/T. With methods named, every
 /// one of them draws those methods.
 pub fn entries(options: &ReportOptions) -> Vec<Entry> {
-    let kind = |name: &str| plot::kind(name).expect("a registered kind");
     let base = Request {
         methods: options.methods.clone(),
         omega_max: Some(options.omega_max),
@@ -140,35 +159,49 @@ pub fn entries(options: &ReportOptions) -> Vec<Entry> {
         tolerance: options.tolerance,
         ..Request::default()
     };
+    let mut entries = response_entries(options, &base);
+    entries.extend(study_entries(options, &base));
+    entries.extend(energy_entries(options, &base));
+    entries.extend(scene_entries(options, &base));
+    entries
+        .into_iter()
+        .filter(|e| options.only.is_empty() || options.only.iter().any(|k| k == e.kind.name))
+        .collect()
+}
+
+/// What one step does to the test equations: a stability map per method,
+/// the response charts against Ω, the first-order methods' complex-plane
+/// region, and the structural-dynamics charts against Δt/T.
+fn response_entries(options: &ReportOptions, base: &Request) -> Vec<Entry> {
     let mut entries: Vec<Entry> = options
         .methods
         .iter()
-        .map(|m| Entry {
-            file: format!("stability-{}.svg", file_stem(m)),
-            kind: kind("stability"),
-            request: Request {
+        .map(|m| {
+            let request = Request {
                 methods: vec![m.clone()],
                 ..base.clone()
-            },
+            };
+            Entry::new(
+                format!("stability-{}.svg", file_stem(m)),
+                "stability",
+                request,
+            )
         })
         .collect();
-    entries.push(Entry {
-        file: "spectral-radius.svg".into(),
-        kind: kind("spectral-radius"),
-        request: base.clone(),
-    });
+    entries.push(Entry::new(
+        "spectral-radius.svg",
+        "spectral-radius",
+        base.clone(),
+    ));
     for (file, name) in [
         ("period-error.svg", "period-error"),
         ("damping-ratio.svg", "damping"),
     ] {
-        entries.push(Entry {
-            file: file.into(),
-            kind: kind(name),
-            request: Request {
-                omega_max: Some(options.omega_max.clamp(0.1, 3.0)),
-                ..base.clone()
-            },
-        });
+        let request = Request {
+            omega_max: Some(options.omega_max.clamp(0.1, 3.0)),
+            ..base.clone()
+        };
+        entries.push(Entry::new(file, name, request));
     }
     let first_order: Vec<Method> = options
         .methods
@@ -177,22 +210,15 @@ pub fn entries(options: &ReportOptions) -> Vec<Entry> {
         .cloned()
         .collect();
     if !first_order.is_empty() {
-        entries.push(Entry {
-            file: "first-order-stability.svg".into(),
-            kind: kind("region"),
-            request: Request {
-                methods: first_order,
-                resolution: options.resolution.min(300),
-                ..base.clone()
-            },
-        });
+        let request = Request {
+            methods: first_order,
+            resolution: options.resolution.min(300),
+            ..base.clone()
+        };
+        entries.push(Entry::new("first-order-stability.svg", "region", request));
     }
     let structural = Request {
-        methods: if options.methods_named {
-            options.methods.clone()
-        } else {
-            Vec::new()
-        },
+        methods: named_or(options, Vec::new()),
         omega_max: None,
         x: XQuantity::PeriodRatio,
         ..base.clone()
@@ -202,30 +228,26 @@ pub fn entries(options: &ReportOptions) -> Vec<Entry> {
         ("structural-period-elongation.svg", "period-error"),
         ("structural-damping.svg", "damping"),
     ] {
-        entries.push(Entry {
-            file: file.into(),
-            kind: kind(name),
-            request: structural.clone(),
-        });
+        entries.push(Entry::new(file, name, structural.clone()));
     }
-    entries.extend(study_entries(options, &base));
-    entries.push(Entry {
-        file: "damping-decay.svg".into(),
-        kind: kind("decay"),
-        request: base.clone(),
-    });
-    entries.push(Entry {
-        file: "phase-space-area.svg".into(),
-        kind: kind("phase-area"),
-        request: Request {
-            methods: if options.methods_named {
-                options.methods.clone()
-            } else {
-                Vec::new()
+    entries
+}
+
+/// The decay under damping, the phase-space area, and the energy error on
+/// the oscillator (at Ω = 0.1 and near symplectic Euler's limit) and on the
+/// pendulum.
+fn energy_entries(options: &ReportOptions, base: &Request) -> Vec<Entry> {
+    let mut entries = vec![
+        Entry::new("damping-decay.svg", "decay", base.clone()),
+        Entry::new(
+            "phase-space-area.svg",
+            "phase-area",
+            Request {
+                methods: named_or(options, Vec::new()),
+                ..base.clone()
             },
-            ..base.clone()
-        },
-    });
+        ),
+    ];
     // The oscillator x'' = −x over 100 periods at Ω = 0.1 (the kind's
     // default), and over 200 periods at Ω = 1.9, near symplectic Euler's limit 2.
     let near_limit = 1.9;
@@ -237,58 +259,43 @@ pub fn entries(options: &ReportOptions) -> Vec<Entry> {
             Some(200.0 * std::f64::consts::TAU),
         ),
     ] {
-        entries.push(Entry {
-            file: file.into(),
-            kind: kind("energy"),
-            request: Request {
-                dt,
-                t_end,
-                ..base.clone()
-            },
-        });
+        let request = Request {
+            dt,
+            t_end,
+            ..base.clone()
+        };
+        entries.push(Entry::new(file, "energy", request));
     }
     // The nonlinear scene every course uses: the pendulum let go at
     // θ₀ = 2.5 rad, far from its linearisation.
-    entries.push(Entry {
-        file: "energy-drift-pendulum.svg".into(),
-        kind: kind("energy"),
-        request: Request {
-            scene: Some(BuiltinScene::Pendulum(
-                Pendulum::new(1.0, 2.5, 0.0).expect("a pendulum that swings"),
-            )),
-            ..base.clone()
-        },
-    });
-    let named = |m: &[Method]| {
-        if options.methods_named {
-            m.to_vec()
-        } else {
-            Vec::new()
-        }
+    let pendulum = Request {
+        scene: Some(BuiltinScene::Pendulum(
+            Pendulum::new(1.0, 2.5, 0.0).expect("a pendulum that swings"),
+        )),
+        ..base.clone()
     };
-    entries.push(Entry {
-        file: "newmark-family.svg".into(),
-        kind: kind("family"),
-        request: Request {
-            family: Some("newmark".into()),
-            plane: true,
-            methods: named(&options.methods),
-            ..base.clone()
-        },
-    });
-    entries.push(Entry {
-        file: "orbit-trajectories.svg".into(),
-        kind: kind("trajectory"),
-        request: Request {
-            scene: Some(BuiltinScene::Orbit(Orbit::default())),
-            ..base.clone()
-        },
-    });
-    entries.push(Entry {
-        file: "chain-limit.svg".into(),
-        kind: kind("chain-limit"),
-        request: base.clone(),
-    });
+    entries.push(Entry::new("energy-drift-pendulum.svg", "energy", pendulum));
+    entries
+}
+
+/// Newmark's family over (β, γ), the orbit's trajectories, the chain's
+/// limit and the fireworks.
+fn scene_entries(options: &ReportOptions, base: &Request) -> Vec<Entry> {
+    let family = Request {
+        family: Some("newmark".into()),
+        plane: true,
+        methods: named_or(options, Vec::new()),
+        ..base.clone()
+    };
+    let orbit = Request {
+        scene: Some(BuiltinScene::Orbit(Orbit::default())),
+        ..base.clone()
+    };
+    let mut entries = vec![
+        Entry::new("newmark-family.svg", "family", family),
+        Entry::new("orbit-trajectories.svg", "trajectory", orbit),
+        Entry::new("chain-limit.svg", "chain-limit", base.clone()),
+    ];
     // The show stores (x, v) per particle: drawn with the named methods that
     // carry no more, and not at all when none of them can run it.
     let show: Vec<Method> = options
@@ -298,19 +305,17 @@ pub fn entries(options: &ReportOptions) -> Vec<Entry> {
         .cloned()
         .collect();
     if !options.methods_named || !show.is_empty() {
-        entries.push(Entry {
-            file: "fireworks.svg".into(),
-            kind: kind("fireworks"),
-            request: Request {
-                methods: named(&show),
-                ..base.clone()
+        let request = Request {
+            methods: if options.methods_named {
+                show
+            } else {
+                Vec::new()
             },
-        });
+            ..base.clone()
+        };
+        entries.push(Entry::new("fireworks.svg", "fireworks", request));
     }
     entries
-        .into_iter()
-        .filter(|e| options.only.is_empty() || options.only.iter().any(|k| k == e.kind.name))
-        .collect()
 }
 
 /// The peers' points on the orbit, as `benches/peer/orbit_peers.py` wrote them.
@@ -342,7 +347,6 @@ pub const COMPOSITIONS: [&str; 9] = [
 /// every machine. With methods named, each draws those (the adaptive figures
 /// those with an embedded pair, and none when no named method has one).
 fn study_entries(options: &ReportOptions, base: &Request) -> Vec<Entry> {
-    let kind = |name: &str| plot::kind(name).expect("a registered kind");
     let oscillator = BuiltinScene::Oscillator(Oscillator::new(1.0, 0.0));
     let orbit = BuiltinScene::Orbit(Orbit::default());
     let scene = |s: &BuiltinScene| Request {
@@ -351,26 +355,14 @@ fn study_entries(options: &ReportOptions, base: &Request) -> Vec<Entry> {
     };
     let mut entries = Vec::new();
     for s in [&oscillator, &orbit] {
-        entries.push(Entry {
-            file: format!("work-precision-{}.svg", s.name()),
-            kind: kind("work-precision"),
-            request: scene(s),
-        });
+        let file = format!("work-precision-{}.svg", s.name());
+        entries.push(Entry::new(file, "work-precision", scene(s)));
     }
     for s in [&oscillator, &BuiltinScene::Projectile(Default::default())] {
-        entries.push(Entry {
-            file: format!("convergence-{}.svg", s.name()),
-            kind: kind("convergence"),
-            request: scene(s),
-        });
+        let file = format!("convergence-{}.svg", s.name());
+        entries.push(Entry::new(file, "convergence", scene(s)));
     }
-    let named = |default: Vec<Method>| {
-        if options.methods_named {
-            options.methods.clone()
-        } else {
-            default
-        }
-    };
+    let named = |default: Vec<Method>| named_or(options, default);
     let embedded = |methods: Vec<Method>| -> Vec<Method> {
         methods
             .into_iter()
@@ -378,56 +370,59 @@ fn study_entries(options: &ReportOptions, base: &Request) -> Vec<Entry> {
             .collect()
     };
     let peers = orbit_peers().expect("the committed peer file parses");
-    entries.push(Entry {
-        file: "work-precision-orbit-adaptive.svg".into(),
-        kind: kind("work-precision"),
-        request: Request {
-            methods: named(vec![Method::Rk4, Method::Dopri5]),
-            scene: Some(BuiltinScene::Orbit(Orbit::new(peers.eccentricity))),
-            t_end: Some(peers.t_end),
-            study: StudyOptions {
-                adaptive: embedded(named(vec![Method::Dopri5, Method::Bs3])),
-                peers: Some(Peers {
-                    file: "data/peers/orbit.csv".into(),
-                    set: peers,
-                }),
-                ..StudyOptions::default()
-            },
-            ..base.clone()
+    let adaptive = Request {
+        methods: named(vec![Method::Rk4, Method::Dopri5]),
+        scene: Some(BuiltinScene::Orbit(Orbit::new(peers.eccentricity))),
+        t_end: Some(peers.t_end),
+        study: StudyOptions {
+            adaptive: embedded(named(vec![Method::Dopri5, Method::Bs3])),
+            peers: Some(Peers {
+                file: "data/peers/orbit.csv".into(),
+                set: peers,
+            }),
+            ..StudyOptions::default()
         },
-    });
+        ..base.clone()
+    };
+    entries.push(Entry::new(
+        "work-precision-orbit-adaptive.svg",
+        "work-precision",
+        adaptive,
+    ));
     let controlled = embedded(named(plot::controller_methods()));
     if !controlled.is_empty() {
-        entries.push(Entry {
-            file: "controller-stability-limit.svg".into(),
-            kind: kind("controller"),
-            request: Request {
-                methods: controlled,
-                ..base.clone()
-            },
-        });
+        let request = Request {
+            methods: controlled,
+            ..base.clone()
+        };
+        entries.push(Entry::new(
+            "controller-stability-limit.svg",
+            "controller",
+            request,
+        ));
     }
     let orbits = 10.0;
-    entries.push(Entry {
-        file: "compositions-energy.svg".into(),
-        kind: kind("work-precision"),
-        request: Request {
-            methods: named(
-                COMPOSITIONS
-                    .iter()
-                    .map(|s| s.parse().expect("a built-in spec"))
-                    .collect(),
-            ),
-            scene: Some(BuiltinScene::Orbit(Orbit::new(0.6))),
-            t_end: Some(orbits * std::f64::consts::TAU),
-            dt: Some(0.05),
-            study: StudyOptions {
-                error: ErrorKind::Energy,
-                ..StudyOptions::default()
-            },
-            ..base.clone()
+    let compositions = Request {
+        methods: named(
+            COMPOSITIONS
+                .iter()
+                .map(|s| s.parse().expect("a built-in spec"))
+                .collect(),
+        ),
+        scene: Some(BuiltinScene::Orbit(Orbit::new(0.6))),
+        t_end: Some(orbits * std::f64::consts::TAU),
+        dt: Some(0.05),
+        study: StudyOptions {
+            error: ErrorKind::Energy,
+            ..StudyOptions::default()
         },
-    });
+        ..base.clone()
+    };
+    entries.push(Entry::new(
+        "compositions-energy.svg",
+        "work-precision",
+        compositions,
+    ));
     entries
 }
 
