@@ -323,130 +323,147 @@ impl Value {
     }
 }
 
-pub fn run(a: SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
-    let (quantities, json) = match scene_of(&a.scene, &a.params)? {
-        SceneChoice::Builtin(scene) => {
-            let r = run_builtin(&scene, &a)?;
-            let mut rows: Vec<(&str, Value)> = vec![
-                ("scene", Value::Text(scene.name().into())),
-                ("method", Value::Text(r.method.clone())),
-            ];
-            match &r.step_control {
-                Some(c) => rows.extend([
-                    ("rtol", Value::Number(c.rtol)),
-                    ("atol", Value::Number(c.atol)),
-                    ("accepted_steps", Value::Count(r.accepted_steps as u64)),
-                    ("rejected_steps", Value::Count(r.rejected_steps as u64)),
-                    ("first_dt", Value::Number(c.first_dt)),
-                    ("min_dt", Value::Number(c.min_dt)),
-                    ("median_dt", Value::Number(c.median_dt)),
-                    ("max_dt", Value::Number(c.max_dt)),
-                ]),
-                None => rows.extend([
-                    ("dt", Value::Maybe(r.dt)),
-                    (
-                        "steps",
-                        Value::Steps {
-                            taken: r.steps_taken,
-                            asked: r.steps,
-                        },
-                    ),
-                ]),
-            }
-            rows.extend([
-                ("t", Value::Number(r.t)),
-                ("final x", Value::Components(r.final_state.x.clone())),
-                ("final v", Value::Components(r.final_state.v.clone())),
-                ("max_position_error", Value::Maybe(r.max_position_error)),
-                ("final_position_error", Value::Maybe(r.final_position_error)),
-                ("max_energy_error", Value::Maybe(r.max_energy_error)),
-                ("final_energy_error", Value::Maybe(r.final_energy_error)),
-                (
-                    "max_angular_momentum_error",
-                    Value::Maybe(r.max_angular_momentum_error),
-                ),
-                ("diverged", Value::Flag(r.diverged)),
-                ("force_evaluations", Value::Count(r.force_evaluations)),
-                ("linear_solves", Value::Count(r.linear_solves)),
-                ("wall_seconds", Value::Number(r.wall_seconds)),
-            ]);
-            let mut value = serde_json::to_value(&r).map_err(|e| Failure::input(e.to_string()))?;
-            value["scene"] = json!(scene.name());
-            let (x0, v0) = scene.initial_state();
-            value["initial"] = json!({"x": x0, "v": v0});
-            value["error_norm"] = json!("max over components of |x − x_exact|");
-            (rows, value)
-        }
-        SceneChoice::Fireworks(_) if a.adaptive.adaptive => {
-            return Err(Failure::input(
-                "--adaptive needs one trajectory to control the step on, and the fireworks are many particles on one fixed frame step: drop --adaptive, or choose another scene",
-            ));
-        }
-        SceneChoice::Fireworks(_) if a.trajectory.is_some() => {
-            return Err(Failure::input(
-                "--trajectory writes one trajectory, and the fireworks are many particles: drop --trajectory, or choose another scene",
-            ));
-        }
-        SceneChoice::Fireworks(_) if a.method.layout() != steplab::method::XV => {
-            return Err(Failure::input(format!(
-                "--scene fireworks stores (x, v) per particle, and {} carries more ({}): choose a method on (x, v) from `steplab methods`",
-                a.method,
-                a.method
-                    .layout()
-                    .iter()
-                    .map(|c| c.name)
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )));
-        }
-        SceneChoice::Fireworks(options) => {
-            let dt = a.dt.unwrap_or(0.01);
-            let steps = a.steps.unwrap_or(1000);
-            let mut show = Fireworks::new(options);
-            let start = std::time::Instant::now();
-            let mut max_live = 0;
-            let mut error = None;
-            for _ in 0..steps {
-                if let Err(e) = show.step(&a.method, dt) {
-                    error = Some(e.to_string());
-                    break;
-                }
-                max_live = max_live.max(show.particles.len());
-            }
-            let wall = start.elapsed().as_secs_f64();
-            let diverged = !show
-                .particles
-                .x
+/// Runs `a.method` on the built-in `scene` and summarises the run.
+fn builtin_summary(scene: &BuiltinScene, a: &SimulateArgs) -> Result<Summary, Failure> {
+    let r = run_builtin(scene, a)?;
+    let mut rows: Vec<(&str, Value)> = vec![
+        ("scene", Value::Text(scene.name().into())),
+        ("method", Value::Text(r.method.clone())),
+    ];
+    match &r.step_control {
+        Some(c) => rows.extend([
+            ("rtol", Value::Number(c.rtol)),
+            ("atol", Value::Number(c.atol)),
+            ("accepted_steps", Value::Count(r.accepted_steps as u64)),
+            ("rejected_steps", Value::Count(r.rejected_steps as u64)),
+            ("first_dt", Value::Number(c.first_dt)),
+            ("min_dt", Value::Number(c.min_dt)),
+            ("median_dt", Value::Number(c.median_dt)),
+            ("max_dt", Value::Number(c.max_dt)),
+        ]),
+        None => rows.extend([
+            ("dt", Value::Maybe(r.dt)),
+            (
+                "steps",
+                Value::Steps {
+                    taken: r.steps_taken,
+                    asked: r.steps,
+                },
+            ),
+        ]),
+    }
+    rows.extend([
+        ("t", Value::Number(r.t)),
+        ("final x", Value::Components(r.final_state.x.clone())),
+        ("final v", Value::Components(r.final_state.v.clone())),
+        ("max_position_error", Value::Maybe(r.max_position_error)),
+        ("final_position_error", Value::Maybe(r.final_position_error)),
+        ("max_energy_error", Value::Maybe(r.max_energy_error)),
+        ("final_energy_error", Value::Maybe(r.final_energy_error)),
+        (
+            "max_angular_momentum_error",
+            Value::Maybe(r.max_angular_momentum_error),
+        ),
+        ("diverged", Value::Flag(r.diverged)),
+        ("force_evaluations", Value::Count(r.force_evaluations)),
+        ("linear_solves", Value::Count(r.linear_solves)),
+        ("wall_seconds", Value::Number(r.wall_seconds)),
+    ]);
+    let mut value = serde_json::to_value(&r).map_err(|e| Failure::input(e.to_string()))?;
+    value["scene"] = json!(scene.name());
+    let (x0, v0) = scene.initial_state();
+    value["initial"] = json!({"x": x0, "v": v0});
+    value["error_norm"] = json!("max over components of |x − x_exact|");
+    Ok(Summary {
+        quantities: rows,
+        json: value,
+    })
+}
+
+/// An error when the options ask the fireworks for what they cannot do: an
+/// adaptive step, one trajectory, or a method carrying more than (x, v).
+fn check_fireworks(a: &SimulateArgs) -> Result<(), Failure> {
+    if a.adaptive.adaptive {
+        return Err(Failure::input(
+            "--adaptive needs one trajectory to control the step on, and the fireworks are many particles on one fixed frame step: drop --adaptive, or choose another scene",
+        ));
+    }
+    if a.trajectory.is_some() {
+        return Err(Failure::input(
+            "--trajectory writes one trajectory, and the fireworks are many particles: drop --trajectory, or choose another scene",
+        ));
+    }
+    if a.method.layout() != steplab::method::XV {
+        return Err(Failure::input(format!(
+            "--scene fireworks stores (x, v) per particle, and {} carries more ({}): choose a method on (x, v) from `steplab methods`",
+            a.method,
+            a.method
+                .layout()
                 .iter()
-                .chain(&show.particles.v)
-                .all(|p| p[0].is_finite() && p[1].is_finite());
-            let value = json!({
-                "scene": "fireworks",
-                "method": a.method.name(),
-                "dt": dt,
-                "steps": steps,
-                "t": show.t,
-                "final": {"live_particles": show.particles.len(), "max_live_particles": max_live},
-                "particle_steps": show.particle_steps,
-                "diverged": diverged,
-                "step_error": error,
-                "wall_seconds": wall,
-            });
-            let rows = vec![
-                ("scene", Value::Text("fireworks".into())),
-                ("method", Value::Text(a.method.name())),
-                ("dt", Value::Number(dt)),
-                ("steps", Value::Count(steps)),
-                ("t", Value::Number(show.t)),
-                ("live_particles", Value::Count(show.particles.len() as u64)),
-                ("max_live_particles", Value::Count(max_live as u64)),
-                ("particle_steps", Value::Count(show.particle_steps)),
-                ("diverged", Value::Flag(diverged)),
-                ("wall_seconds", Value::Number(wall)),
-            ];
-            (rows, value)
+                .map(|c| c.name)
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
+    }
+    Ok(())
+}
+
+/// Runs the fireworks show with `a.method` and summarises it.
+fn fireworks_summary(options: FireworksOptions, a: &SimulateArgs) -> Summary {
+    let dt = a.dt.unwrap_or(0.01);
+    let steps = a.steps.unwrap_or(1000);
+    let mut show = Fireworks::new(options);
+    let start = std::time::Instant::now();
+    let mut max_live = 0;
+    let mut error = None;
+    for _ in 0..steps {
+        if let Err(e) = show.step(&a.method, dt) {
+            error = Some(e.to_string());
+            break;
+        }
+        max_live = max_live.max(show.particles.len());
+    }
+    let wall = start.elapsed().as_secs_f64();
+    let diverged = !show
+        .particles
+        .x
+        .iter()
+        .chain(&show.particles.v)
+        .all(|p| p[0].is_finite() && p[1].is_finite());
+    let json = json!({
+        "scene": "fireworks",
+        "method": a.method.name(),
+        "dt": dt,
+        "steps": steps,
+        "t": show.t,
+        "final": {"live_particles": show.particles.len(), "max_live_particles": max_live},
+        "particle_steps": show.particle_steps,
+        "diverged": diverged,
+        "step_error": error,
+        "wall_seconds": wall,
+    });
+    let quantities = vec![
+        ("scene", Value::Text("fireworks".into())),
+        ("method", Value::Text(a.method.name())),
+        ("dt", Value::Number(dt)),
+        ("steps", Value::Count(steps)),
+        ("t", Value::Number(show.t)),
+        ("live_particles", Value::Count(show.particles.len() as u64)),
+        ("max_live_particles", Value::Count(max_live as u64)),
+        ("particle_steps", Value::Count(show.particle_steps)),
+        ("diverged", Value::Flag(diverged)),
+        ("wall_seconds", Value::Number(wall)),
+    ];
+    Summary { quantities, json }
+}
+
+pub fn run(a: SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
+    let summary = match scene_of(&a.scene, &a.params)? {
+        SceneChoice::Builtin(scene) => builtin_summary(&scene, &a)?,
+        SceneChoice::Fireworks(options) => {
+            check_fireworks(&a)?;
+            fireworks_summary(options, &a)
         }
     };
-    let summary = Summary { quantities, json };
     Ok(export::write(&summary, a.format, out)?)
 }
