@@ -42,16 +42,16 @@ const MAX_GRID_BYTES: usize = 4 << 30;
 /// Points a summary sweep may classify (about three minutes at 50 M points/s).
 const MAX_SUMMARY_POINTS: usize = 10_000_000_000;
 
-pub fn run(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
-    let n = a.resolution;
+/// The points of an `n` × `n` sweep; an error when `n` is 0, or when the
+/// sweep would hold more than [`MAX_GRID_BYTES`] (`stored`) or classify more
+/// than [`MAX_SUMMARY_POINTS`].
+fn checked_points(n: usize, stored: bool) -> Result<usize, Failure> {
     if n == 0 {
         return Err(Failure::input(
             "--resolution must be at least 1 (e.g. --resolution 400)",
         ));
     }
     let points = n.saturating_mul(n);
-    // JSON holds every point; CSV streams them.
-    let stored = a.format == SweepFormat::Json;
     let bytes = points.saturating_mul(size_of::<SweepPoint>());
     if stored && bytes > MAX_GRID_BYTES {
         let largest = ((MAX_GRID_BYTES / size_of::<SweepPoint>()) as f64).sqrt() as usize;
@@ -66,6 +66,80 @@ pub fn run(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
             "--resolution {n} means {points} points, more than a sweep classifies in minutes: use --resolution ≤ {largest}"
         )));
     }
+    Ok(points)
+}
+
+/// Every point of every method as CSV, streamed a block of rows at a time:
+/// memory does not grow with N².
+fn write_csv(
+    a: &SweepArgs,
+    sweeper: &BuiltinSweep<'_>,
+    out: &mut impl Write,
+) -> Result<(), Failure> {
+    let mut w = export::csv::writer(&mut *out);
+    w.write_record([
+        "method",
+        "omega",
+        "delta",
+        "class",
+        "spectral_radius",
+        "det",
+    ])?;
+    for m in &a.method {
+        let name = m.name();
+        sweeper.blocks(m, &mut |block| -> Result<(), csv::Error> {
+            for p in block {
+                w.write_record([
+                    name.as_str(),
+                    &exact(p.omega),
+                    &exact(p.delta),
+                    p.class.name(),
+                    &exact(p.spectral_radius),
+                    &exact(p.det),
+                ])?;
+            }
+            Ok(())
+        })?;
+    }
+    w.flush()?;
+    Ok(())
+}
+
+/// Every point of every method, with its grid and counts, as one JSON array.
+fn write_json(
+    a: &SweepArgs,
+    sweeper: &BuiltinSweep<'_>,
+    out: &mut impl Write,
+) -> Result<(), Failure> {
+    #[derive(Serialize)]
+    struct MethodSweep {
+        method: String,
+        resolution: usize,
+        omega: [f64; 2],
+        delta: [f64; 2],
+        counts: analysis::ClassCounts,
+        points: Vec<SweepPoint>,
+    }
+    let sweeps: Vec<MethodSweep> = a
+        .method
+        .iter()
+        .map(|m| MethodSweep {
+            method: m.name(),
+            resolution: a.resolution,
+            omega: [a.omega.0, a.omega.1],
+            delta: [a.delta.0, a.delta.1],
+            counts: sweeper.counts(m),
+            points: sweeper.points(m),
+        })
+        .collect();
+    export::json::write(out, &sweeps)?;
+    Ok(())
+}
+
+pub fn run(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
+    let n = a.resolution;
+    // JSON holds every point; CSV streams them.
+    let points = checked_points(n, a.format == SweepFormat::Json)?;
     let grid = Grid {
         omega: Interval {
             lo: a.omega.0,
@@ -103,59 +177,8 @@ pub fn run(a: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
             };
             export::write(&summary, format, out)?;
         }
-        SweepFormat::Csv => {
-            // Streamed a block of rows at a time: memory does not grow with N².
-            let mut w = export::csv::writer(&mut *out);
-            w.write_record([
-                "method",
-                "omega",
-                "delta",
-                "class",
-                "spectral_radius",
-                "det",
-            ])?;
-            for m in &a.method {
-                let name = m.name();
-                sweeper.blocks(m, &mut |block| -> Result<(), csv::Error> {
-                    for p in block {
-                        w.write_record([
-                            name.as_str(),
-                            &exact(p.omega),
-                            &exact(p.delta),
-                            p.class.name(),
-                            &exact(p.spectral_radius),
-                            &exact(p.det),
-                        ])?;
-                    }
-                    Ok(())
-                })?;
-            }
-            w.flush()?;
-        }
-        SweepFormat::Json => {
-            #[derive(Serialize)]
-            struct MethodSweep {
-                method: String,
-                resolution: usize,
-                omega: [f64; 2],
-                delta: [f64; 2],
-                counts: analysis::ClassCounts,
-                points: Vec<SweepPoint>,
-            }
-            let sweeps: Vec<MethodSweep> = a
-                .method
-                .iter()
-                .map(|m| MethodSweep {
-                    method: m.name(),
-                    resolution: n,
-                    omega: [a.omega.0, a.omega.1],
-                    delta: [a.delta.0, a.delta.1],
-                    counts: sweeper.counts(m),
-                    points: sweeper.points(m),
-                })
-                .collect();
-            export::json::write(out, &sweeps)?;
-        }
+        SweepFormat::Csv => write_csv(&a, &sweeper, out)?,
+        SweepFormat::Json => write_json(&a, &sweeper, out)?,
     }
     bar.finish_and_clear();
     Ok(())
