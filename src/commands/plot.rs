@@ -11,22 +11,19 @@ use super::Failure;
 use crate::cli::PlotArgs;
 use crate::outfile::{self, Rules};
 
-pub fn run(a: PlotArgs, out: &mut impl Write) -> Result<(), Failure> {
-    if a.list {
-        return list(out);
-    }
-    let name = a.kind.as_deref().unwrap_or_default();
-    let kind = kind(name).map_err(|e| Failure::input(e.0))?;
+/// The plot request the options make for the kind called `kind`.
+fn request(a: &PlotArgs, kind: &str) -> Result<Request, Failure> {
     let scene = match &a.scene {
         Some(name) => Some(super::simulate::builtin_scene(name, &a.params)?),
         None => None,
     };
     let family_values = a.values.parsed().map_err(Failure::input)?;
     let mut methods = a.method.clone();
-    if kind.name != "family" {
-        methods.extend(family_members(&a, &family_values)?);
+    if kind != "family" {
+        methods.extend(family_members(a, &family_values)?);
     }
-    let request = Request {
+    let show = steplab::scene::FireworksOptions::default();
+    Ok(Request {
         methods,
         omega_max: a.omega_max,
         delta_max: a.delta_max,
@@ -41,20 +38,26 @@ pub fn run(a: PlotArgs, out: &mut impl Write) -> Result<(), Failure> {
         dt: a.dt,
         t_end: a.t_end,
         study: super::study::study_options(&a.work)?,
-        family: a.family,
+        family: a.family.clone(),
         family_values,
         points: a.points.map(|p| p as usize),
         omega: a.omega,
         plane: a.plane,
-        fireworks: Some({
-            let show = steplab::scene::FireworksOptions::default();
-            steplab::scene::FireworksOptions {
-                seed: a.params.seed,
-                rockets: a.params.particles.map_or(show.rockets, |p| p as usize),
-                ..show
-            }
+        fireworks: Some(steplab::scene::FireworksOptions {
+            seed: a.params.seed,
+            rockets: a.params.particles.map_or(show.rockets, |p| p as usize),
+            ..show
         }),
-    };
+    })
+}
+
+pub fn run(a: PlotArgs, out: &mut impl Write) -> Result<(), Failure> {
+    if a.list {
+        return list(out);
+    }
+    let name = a.kind.as_deref().unwrap_or_default();
+    let kind = kind(name).map_err(|e| Failure::input(e.0))?;
+    let request = request(&a, kind.name)?;
     let plot = (kind.build)(&request).map_err(|e| Failure::input(e.0))?;
     let (width, height) = a.size.unwrap_or(plot.size);
     let options = RenderOptions {
