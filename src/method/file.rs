@@ -145,31 +145,8 @@ pub fn read_tableau(path: &str) -> Result<Tableau, SpecError> {
     parse_tableau(&read(path, "tableau")?, path)
 }
 
-/// [`read_tableau`] on the text of a file (`path` names it in messages and the default name).
-pub fn parse_tableau(text: &str, path: &str) -> Result<Tableau, SpecError> {
-    let table = parse(text, path)?;
-    let (name, declared) = name_and_order(
-        path,
-        &table,
-        "rk",
-        &[
-            "name",
-            "order",
-            "description",
-            "a",
-            "b",
-            "c",
-            "b_embedded",
-            "order_embedded",
-        ],
-    )?;
-    let b = required(path, &table, "b")?;
-    let s = b.len();
-    if s == 0 {
-        return Err(SpecError(format!(
-            "{path}: key 'b' is empty: a tableau needs at least one stage"
-        )));
-    }
+/// The tableau's `a`: `s` rows of `s` numbers each.
+fn stage_matrix(path: &str, table: &Table, s: usize) -> Result<Vec<Vec<f64>>, SpecError> {
     let rows = match table.get("a") {
         Some(Value::Array(rows)) => rows,
         Some(_) => {
@@ -207,7 +184,13 @@ pub fn parse_tableau(text: &str, path: &str) -> Result<Tableau, SpecError> {
                 .collect::<Result<Vec<_>, _>>()?,
         );
     }
-    let c = required(path, &table, "c")?;
+    Ok(a)
+}
+
+/// The tableau's nodes `c`: one per row of `a`, each its row's sum.
+fn stage_nodes(path: &str, table: &Table, a: &[Vec<f64>]) -> Result<Vec<f64>, SpecError> {
+    let s = a.len();
+    let c = required(path, table, "c")?;
     if c.len() != s {
         return Err(SpecError(format!(
             "{path}: key 'c' has {} nodes but 'b' has {s} weights",
@@ -225,6 +208,75 @@ pub fn parse_tableau(text: &str, path: &str) -> Result<Tableau, SpecError> {
             )));
         }
     }
+    Ok(c)
+}
+
+/// Checks the embedded weights `b_embedded` and their declared order
+/// against the order conditions: consistent, not the main solution, and of
+/// the order the file says.
+fn check_embedded(
+    path: &str,
+    table: &Table,
+    conditions: &ButcherTableau,
+    b_embedded: Option<&[f64]>,
+) -> Result<(), SpecError> {
+    let declared_embedded = declared_order(path, table, "order_embedded")?;
+    let Some(e) = b_embedded else {
+        if declared_embedded.is_some() {
+            return Err(SpecError(format!(
+                "{path}: key 'order_embedded' is the order of 'b_embedded', which the file does not give"
+            )));
+        }
+        return Ok(());
+    };
+    let embedded = conditions.order_of_weights(e);
+    if embedded == 0 {
+        return Err(SpecError(format!(
+            "{path}: key 'b_embedded': the weights sum to {}, not 1: the embedded solution would not be consistent",
+            e.iter().sum::<f64>()
+        )));
+    }
+    if conditions.estimate_order(e).is_none() {
+        return Err(SpecError(format!(
+            "{path}: key 'b_embedded': the embedded solution is the main one (the elementary weights of 'b' through order {MAX_ORDER}): the error estimate Σ(b_i − b̂_i)·k_i would be identically zero"
+        )));
+    }
+    check_order(
+        path,
+        "order_embedded",
+        declared_embedded,
+        embedded,
+        "the embedded weights satisfy",
+    )
+}
+
+/// [`read_tableau`] on the text of a file (`path` names it in messages and the default name).
+pub fn parse_tableau(text: &str, path: &str) -> Result<Tableau, SpecError> {
+    let table = parse(text, path)?;
+    let (name, declared) = name_and_order(
+        path,
+        &table,
+        "rk",
+        &[
+            "name",
+            "order",
+            "description",
+            "a",
+            "b",
+            "c",
+            "b_embedded",
+            "order_embedded",
+        ],
+    )?;
+    let b = required(path, &table, "b")?;
+    let s = b.len();
+    if s == 0 {
+        return Err(SpecError(format!(
+            "{path}: key 'b' is empty: a tableau needs at least one stage"
+        )));
+    }
+    let a = stage_matrix(path, &table, s)?;
+    let c = stage_nodes(path, &table, &a)?;
     let b_embedded = list(path, &table, "b_embedded")?;
     if let Some(e) = &b_embedded
         && e.len() != s
@@ -248,36 +300,7 @@ pub fn parse_tableau(text: &str, path: &str) -> Result<Tableau, SpecError> {
         )));
     }
     check_order(path, "order", declared, satisfied, "the tableau satisfies")?;
-    let declared_embedded = declared_order(path, &table, "order_embedded")?;
-    match &b_embedded {
-        None if declared_embedded.is_some() => {
-            return Err(SpecError(format!(
-                "{path}: key 'order_embedded' is the order of 'b_embedded', which the file does not give"
-            )));
-        }
-        None => {}
-        Some(e) => {
-            let embedded = conditions.order_of_weights(e);
-            if embedded == 0 {
-                return Err(SpecError(format!(
-                    "{path}: key 'b_embedded': the weights sum to {}, not 1: the embedded solution would not be consistent",
-                    e.iter().sum::<f64>()
-                )));
-            }
-            if conditions.estimate_order(e).is_none() {
-                return Err(SpecError(format!(
-                    "{path}: key 'b_embedded': the embedded solution is the main one (the elementary weights of 'b' through order {MAX_ORDER}): the error estimate Σ(b_i − b̂_i)·k_i would be identically zero"
-                )));
-            }
-            check_order(
-                path,
-                "order_embedded",
-                declared_embedded,
-                embedded,
-                "the embedded weights satisfy",
-            )?;
-        }
-    }
+    check_embedded(path, &table, &conditions, b_embedded.as_deref())?;
     Ok(Tableau {
         name,
         description,
