@@ -272,12 +272,26 @@ pub fn parse_spec(text: &str, file: &str) -> Result<Spec, SpecFileError> {
     })
 }
 
-/// One `[[expect]]` table: its method and what is expected of it.
-fn expectation(e: &RawExpect, at: &At<'_>) -> Result<(Method, Vec<Expect>), SpecFileError> {
-    let method: Method = method_in_spec(e.method.get_ref(), at.file)
-        .parse()
-        .map_err(|err| at.error(Some(e.method.span()), format!("key 'method': {err}")))?;
-    let mut expects = Vec::new();
+impl At<'_> {
+    /// The number `v` where `ok` holds; else an error at it saying `message`.
+    fn number(
+        &self,
+        v: &Spanned<f64>,
+        ok: fn(f64) -> bool,
+        message: &str,
+    ) -> Result<f64, SpecFileError> {
+        let x = *v.get_ref();
+        if ok(x) {
+            Ok(x)
+        } else {
+            Err(self.error(Some(v.span()), message.to_string()))
+        }
+    }
+}
+
+/// The expectations on the limits an `[[expect]]` table gives: each a
+/// number ≥ 0 or "unbounded".
+fn limit_expectations(e: &RawExpect, at: &At<'_>) -> Result<Vec<Expect>, SpecFileError> {
     type LimitKey<'e> = (
         &'static str,
         &'e Option<Spanned<RawLimit>>,
@@ -288,6 +302,7 @@ fn expectation(e: &RawExpect, at: &At<'_>) -> Result<(Method, Vec<Expect>), Spec
         ("delta_stable", &e.delta_stable, Expect::DeltaStable),
         ("delta_monotone", &e.delta_monotone, Expect::DeltaMonotone),
     ];
+    let mut expects = Vec::new();
     for (key, value, expect) in limits {
         let Some(value) = value else { continue };
         let limit = match value.get_ref() {
@@ -302,18 +317,46 @@ fn expectation(e: &RawExpect, at: &At<'_>) -> Result<(Method, Vec<Expect>), Spec
         };
         expects.push(expect(limit));
     }
+    Ok(expects)
+}
+
+/// The expected spectral radius at a point of the (Ω, δ) plane, checked to
+/// lie in it.
+fn spectral_radius_expectation(
+    p: &Spanned<RawPoint>,
+    at: &At<'_>,
+) -> Result<Expect, SpecFileError> {
+    let RawPoint {
+        omega,
+        delta,
+        value,
+    } = *p.get_ref();
+    if !((0.0..=SCALED_MAX).contains(&omega)
+        && (0.0..=SCALED_MAX).contains(&delta)
+        && value.is_finite())
+    {
+        return Err(at.error(
+            Some(p.span()),
+            "key 'spectral_radius': expected { omega = W, delta = D, value = X } with 0 ≤ W, D ≤ 1e8".into(),
+        ));
+    }
+    Ok(Expect::SpectralRadius {
+        omega,
+        delta,
+        value,
+    })
+}
+
+/// One `[[expect]]` table: its method and what is expected of it.
+fn expectation(e: &RawExpect, at: &At<'_>) -> Result<(Method, Vec<Expect>), SpecFileError> {
+    let method: Method = method_in_spec(e.method.get_ref(), at.file)
+        .parse()
+        .map_err(|err| at.error(Some(e.method.span()), format!("key 'method': {err}")))?;
+    let mut expects = limit_expectations(e, at)?;
     expects.extend(e.area_preserving.map(Expect::AreaPreserving));
     expects.extend(e.unconditionally_stable.map(Expect::UnconditionallyStable));
-    let number = |v: &Spanned<f64>, ok: fn(f64) -> bool, message: &str| {
-        let x = *v.get_ref();
-        if ok(x) {
-            Ok(x)
-        } else {
-            Err(at.error(Some(v.span()), message.to_string()))
-        }
-    };
     if let Some(r) = &e.rho_infinity {
-        let v = number(
+        let v = at.number(
             r,
             |v| v.is_finite() && v >= 0.0,
             "key 'rho_infinity': expected a number ≥ 0",
@@ -321,28 +364,10 @@ fn expectation(e: &RawExpect, at: &At<'_>) -> Result<(Method, Vec<Expect>), Spec
         expects.push(Expect::RhoInfinity(v));
     }
     if let Some(p) = &e.spectral_radius {
-        let RawPoint {
-            omega,
-            delta,
-            value,
-        } = *p.get_ref();
-        if !((0.0..=SCALED_MAX).contains(&omega)
-            && (0.0..=SCALED_MAX).contains(&delta)
-            && value.is_finite())
-        {
-            return Err(at.error(
-                Some(p.span()),
-                "key 'spectral_radius': expected { omega = W, delta = D, value = X } with 0 ≤ W, D ≤ 1e8".into(),
-            ));
-        }
-        expects.push(Expect::SpectralRadius {
-            omega,
-            delta,
-            value,
-        });
+        expects.push(spectral_radius_expectation(p, at)?);
     }
     if let Some(o) = &e.order {
-        let v = number(
+        let v = at.number(
             o,
             |v| v.is_finite() && v > 0.0,
             "key 'order': expected a number > 0, e.g. order = 2",
