@@ -102,6 +102,58 @@ impl PeerSet {
     }
 }
 
+impl PeerSet {
+    /// What every row of a peer file repeats: scene, eccentricity, span,
+    /// machine and date.
+    fn setting(&self) -> (&str, f64, f64, &str, &str) {
+        (
+            self.scene.as_str(),
+            self.eccentricity,
+            self.t_end,
+            self.machine.as_str(),
+            self.date.as_str(),
+        )
+    }
+}
+
+/// The row `r` of a peer file, at `line` of it, as a set of its one point.
+fn peer_row(r: &csv::StringRecord, line: usize) -> Result<PeerSet, String> {
+    let number = |k: usize| -> Result<f64, String> {
+        r[k].parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite() && *v >= 0.0)
+            .ok_or_else(|| {
+                format!(
+                    "line {line}: {} = '{}' is not a number ≥ 0",
+                    PEER_COLUMNS[k], &r[k]
+                )
+            })
+    };
+    let evaluations = r[7].parse::<u64>().map_err(|_| {
+        format!(
+            "line {line}: force_evaluations = '{}' is not a whole number",
+            &r[7]
+        )
+    })?;
+    let point = PeerPoint {
+        solver: r[0].to_string(),
+        method: r[1].to_string(),
+        rtol: number(5)?,
+        atol: number(6)?,
+        force_evaluations: evaluations,
+        wall_seconds: number(8)?,
+        final_position_error: number(9)?,
+    };
+    Ok(PeerSet {
+        scene: r[2].to_string(),
+        eccentricity: number(3)?,
+        t_end: number(4)?,
+        machine: r[10].to_string(),
+        date: r[11].to_string(),
+        points: vec![point],
+    })
+}
+
 /// Reads a peer file (columns [`PEER_COLUMNS`]); the message names the line and the field.
 pub fn parse_peers(text: &str) -> Result<PeerSet, String> {
     let mut reader = csv::Reader::from_reader(text.as_bytes());
@@ -120,65 +172,17 @@ pub fn parse_peers(text: &str) -> Result<PeerSet, String> {
     for (i, record) in reader.records().enumerate() {
         let line = i + 2;
         let r = record.map_err(|e| format!("line {line}: {e}"))?;
-        let number = |k: usize| -> Result<f64, String> {
-            r[k].parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite() && *v >= 0.0)
-                .ok_or_else(|| {
-                    format!(
-                        "line {line}: {} = '{}' is not a number ≥ 0",
-                        PEER_COLUMNS[k], &r[k]
-                    )
-                })
-        };
-        let evaluations = r[7].parse::<u64>().map_err(|_| {
-            format!(
-                "line {line}: force_evaluations = '{}' is not a whole number",
-                &r[7]
-            )
-        })?;
-        let point = PeerPoint {
-            solver: r[0].to_string(),
-            method: r[1].to_string(),
-            rtol: number(5)?,
-            atol: number(6)?,
-            force_evaluations: evaluations,
-            wall_seconds: number(8)?,
-            final_position_error: number(9)?,
-        };
-        let (scene, eccentricity, t_end) = (r[2].to_string(), number(3)?, number(4)?);
-        let (machine, date) = (r[10].to_string(), r[11].to_string());
+        let row = peer_row(&r, line)?;
         match &mut set {
-            None => {
-                set = Some(PeerSet {
-                    scene,
-                    eccentricity,
-                    t_end,
-                    machine,
-                    date,
-                    points: vec![point],
-                })
-            }
+            None => set = Some(row),
             Some(s) => {
-                if (
-                    s.scene.as_str(),
-                    s.eccentricity,
-                    s.t_end,
-                    s.machine.as_str(),
-                    s.date.as_str(),
-                ) != (
-                    scene.as_str(),
-                    eccentricity,
-                    t_end,
-                    machine.as_str(),
-                    date.as_str(),
-                ) {
+                if s.setting() != row.setting() {
                     return Err(format!(
                         "line {line}: scene, eccentricity, t_end, machine and date must be the same on every row (the first row says {}, {}, {}, {}, {})",
                         s.scene, s.eccentricity, s.t_end, s.machine, s.date
                     ));
                 }
-                s.points.push(point);
+                s.points.extend(row.points);
             }
         }
     }
