@@ -424,13 +424,13 @@ impl Stroke {
     }
 
     /// With this dash pattern.
-    pub fn dashed(mut self, dash: Dash) -> Self {
+    pub const fn dashed(mut self, dash: Dash) -> Self {
         self.dash = dash;
         self
     }
 
     /// With this width.
-    pub fn width(mut self, width: f64) -> Self {
+    pub const fn width(mut self, width: f64) -> Self {
         self.width = width;
         self
     }
@@ -463,6 +463,11 @@ pub struct Marker {
 }
 
 impl Marker {
+    /// A marker of this shape, radius and ink.
+    pub const fn new(shape: Shape, size: f64, ink: Ink) -> Self {
+        Marker { shape, size, ink }
+    }
+
     /// A marker of series `i` (the print theme varies the shape by `i`).
     pub fn series(i: usize) -> Self {
         Marker {

@@ -498,11 +498,7 @@ const UNCONDITIONAL: u8 = 2;
 const ISO: Stroke = Stroke::solid(Ink::Foreground, 1.5);
 
 /// The stroke of the edges of Newmark's unconditionally stable wedge.
-const EDGE: Stroke = Stroke {
-    ink: Ink::Foreground,
-    width: 3.0,
-    dash: crate::figure::Dash::Dashed,
-};
+const EDGE: Stroke = Stroke::solid(Ink::Foreground, 3.0).dashed(crate::figure::Dash::Dashed);
 
 /// Each marked member its own shape, in turn.
 const SHAPES: [Shape; 4] = [
@@ -700,11 +696,7 @@ impl PlaneGrid {
                 Method::Newmark(n) => Some((
                     m.name(),
                     (n.beta, n.gamma),
-                    Marker {
-                        shape: SHAPES[k % SHAPES.len()],
-                        size: 6.0,
-                        ink: Ink::Series(s),
-                    },
+                    Marker::new(SHAPES[k % SHAPES.len()], 6.0, Ink::Series(s)),
                 )),
                 _ => None,
             })

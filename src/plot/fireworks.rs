@@ -16,16 +16,17 @@ pub(super) const KIND: Kind = Kind {
     build,
 };
 
-/// The frame step when none is asked for.
-const DT: f64 = 0.01;
-/// Positions are recorded every this many steps; a trail shows the last `TRAIL` of them.
-const RECORD_EVERY: usize = 3;
-const TRAIL: usize = 18;
-/// Colours the sparks are drawn in (series inks), by hue.
-const COLOURS: usize = 10;
 /// The sky every panel shows, in metres: the same for every method, so that
 /// shows compare; it holds every apex of the default show and its sparks.
 const VIEW: ((f64, f64), (f64, f64)) = ((-60.0, 60.0), (-5.0, 75.0));
+/// The frame step when none is asked for.
+const DT: f64 = 0.01;
+/// Positions are recorded every this many steps.
+const RECORD_EVERY: usize = 3;
+/// A trail shows the last this many recorded positions.
+const TRAIL: usize = 18;
+/// Colours the sparks are drawn in (series inks), by hue.
+const COLOURS: usize = 10;
 
 /// A particle's recent positions and its hue.
 pub type Trail = (Vec<(f64, f64)>, f64);

@@ -33,18 +33,10 @@ const PERIODS: f64 = 5.0;
 const EXACT: Stroke = Stroke::solid(Ink::BandAccent, 6.0);
 
 /// The marker on each path's first point.
-const START: Marker = Marker {
-    shape: Shape::Square,
-    size: 4.0,
-    ink: Ink::Foreground,
-};
+const START: Marker = Marker::new(Shape::Square, 4.0, Ink::Foreground);
 
 /// The marker on the orbit's centre of attraction.
-const CENTRE: Marker = Marker {
-    shape: Shape::Circle,
-    size: 5.0,
-    ink: Ink::Foreground,
-};
+const CENTRE: Marker = Marker::new(Shape::Circle, 5.0, Ink::Foreground);
 
 /// Panels per row, at most.
 const COLUMNS: usize = 4;
