@@ -92,43 +92,39 @@ impl Theme {
 pub(crate) struct Rgb(pub u8, pub u8, pub u8);
 
 impl Rgb {
+    /// The colour `0xrrggbb`.
+    const fn from_hex(hex: u32) -> Rgb {
+        Rgb((hex >> 16) as u8, (hex >> 8) as u8, hex as u8)
+    }
+
     /// `#rrggbb`.
     pub(crate) fn hex(self) -> String {
         format!("#{:02x}{:02x}{:02x}", self.0, self.1, self.2)
     }
 }
 
+/// The colours of the codes `0xrrggbb`, in order.
+const fn palette<const N: usize>(hex: [u32; N]) -> [Rgb; N] {
+    let mut colours = [Rgb(0, 0, 0); N];
+    let mut i = 0;
+    while i < N {
+        colours[i] = Rgb::from_hex(hex[i]);
+        i += 1;
+    }
+    colours
+}
+
 /// Tableau 10 and two more: well separated on white.
-const LIGHT: [Rgb; 12] = [
-    Rgb(31, 119, 180),
-    Rgb(255, 127, 14),
-    Rgb(44, 160, 44),
-    Rgb(214, 39, 40),
-    Rgb(148, 103, 189),
-    Rgb(140, 86, 75),
-    Rgb(227, 119, 194),
-    Rgb(127, 127, 127),
-    Rgb(188, 189, 34),
-    Rgb(23, 190, 207),
-    Rgb(0, 0, 128),
-    Rgb(128, 0, 0),
-];
+const LIGHT: [Rgb; 12] = palette([
+    0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd, 0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22,
+    0x17becf, 0x000080, 0x800000,
+]);
 
 /// The same hues, lighter, for a dark background.
-const DARK: [Rgb; 12] = [
-    Rgb(100, 170, 230),
-    Rgb(255, 160, 70),
-    Rgb(100, 210, 100),
-    Rgb(255, 100, 100),
-    Rgb(190, 150, 240),
-    Rgb(200, 150, 130),
-    Rgb(250, 160, 220),
-    Rgb(190, 190, 190),
-    Rgb(220, 220, 80),
-    Rgb(80, 220, 235),
-    Rgb(140, 140, 255),
-    Rgb(230, 120, 120),
-];
+const DARK: [Rgb; 12] = palette([
+    0x64aae6, 0xffa046, 0x64d264, 0xff6464, 0xbe96f0, 0xc89682, 0xfaa0dc, 0xbebebe, 0xdcdc50,
+    0x50dceb, 0x8c8cff, 0xe67878,
+]);
 
 /// Black and two greys, each dark enough on paper.
 const GREYS: [Rgb; 3] = [Rgb(0, 0, 0), Rgb(100, 100, 100), Rgb(150, 150, 150)];
