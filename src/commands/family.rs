@@ -35,14 +35,17 @@ pub fn run(a: FamilyArgs, out: &mut impl Write) -> Result<(), Failure> {
     ]);
     let mut table = Table::rows(columns);
     for m in &members {
-        let mut row: Vec<Cell> = m.parameters.iter().map(|(_, v)| Cell::Number(*v)).collect();
-        row.extend([
-            Cell::opt(m.rho_infinity),
-            Cell::Limit(m.omega_stable),
-            Cell::opt(m.period_error),
-            Cell::opt(m.damping_ratio),
-        ]);
-        table.push(row);
+        let parameters = m.parameters.iter().map(|(_, v)| Cell::Number(*v));
+        table.push(
+            parameters
+                .chain([
+                    Cell::opt(m.rho_infinity),
+                    Cell::Limit(m.omega_stable),
+                    Cell::opt(m.period_error),
+                    Cell::opt(m.damping_ratio),
+                ])
+                .collect(),
+        );
     }
     let result = Laid {
         value: &members,
