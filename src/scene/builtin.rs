@@ -51,6 +51,20 @@ macro_rules! with_scene {
     };
 }
 
+/// Methods of [`BuiltinScene`] that hand the scene to a free function of the
+/// scene module, their arguments after it: `fn name<generics>(arguments) ->
+/// output => function;`, each with its doc comment.
+macro_rules! forward {
+    ($($(#[$doc:meta])* fn $name:ident<$($g:ident $(: $bound:path)?),*>($($arg:ident: $ty:ty),*) -> $out:ty => $target:ident;)*) => {
+        $(
+            $(#[$doc])*
+            pub fn $name<$($g $(: $bound)?),*>(&self, $($arg: $ty),*) -> $out {
+                with_scene!(self, s => $target(s, $($arg),*))
+            }
+        )*
+    };
+}
+
 impl BuiltinScene {
     /// `(x₀, v₀)`, component by component.
     pub fn initial_state(&self) -> (Vec<f64>, Vec<f64>) {
@@ -116,22 +130,6 @@ impl BuiltinScene {
             .collect()
     }
 
-    /// Runs a method.
-    pub fn run<M: Integrator>(&self, method: &M, dt: f64, steps: usize) -> Run {
-        with_scene!(self, s => run(s, method, dt, steps))
-    }
-
-    /// [`run`](Self::run) with a progress callback ([`run_with_progress`]).
-    pub fn run_with_progress<M: Integrator>(
-        &self,
-        method: &M,
-        dt: f64,
-        steps: usize,
-        progress: &dyn Fn(usize),
-    ) -> Run {
-        with_scene!(self, s => run_with_progress(s, method, dt, steps, progress))
-    }
-
     /// The period of the motion, where it is periodic ([`Scene::period`]).
     pub fn period(&self) -> Option<f64> {
         // Method syntax: a scene's own `period` comes first, the trait's otherwise.
@@ -151,37 +149,6 @@ impl BuiltinScene {
         with_scene!(self, s => s.exact(0.0).is_some())
     }
 
-    /// [`run_with_progress`], streaming samples to `sampling` ([`run_sampled`]).
-    pub fn run_sampled<M: Integrator, E>(
-        &self,
-        method: &M,
-        dt: f64,
-        steps: usize,
-        progress: &dyn Fn(usize),
-        sampling: Sampling<'_, E>,
-    ) -> Result<Run, E> {
-        with_scene!(self, s => run_sampled(s, method, dt, steps, progress, sampling))
-    }
-
-    /// [`run_adaptive`](Self::run_adaptive), streaming samples to `sampling` ([`run_adaptive_sampled`]).
-    pub fn run_adaptive_sampled<M: Integrator, E>(
-        &self,
-        method: &M,
-        options: &AdaptiveOptions,
-        sampling: Sampling<'_, E>,
-    ) -> Result<(Run, Vec<StepRecord>), SampledError<E>> {
-        with_scene!(self, s => run_adaptive_sampled(s, method, options, sampling))
-    }
-
-    /// Runs a method adaptively ([`run_adaptive`]).
-    pub fn run_adaptive<M: Integrator>(
-        &self,
-        method: &M,
-        options: &AdaptiveOptions,
-    ) -> Result<(Run, Vec<StepRecord>), AdaptiveError> {
-        with_scene!(self, s => run_adaptive(s, method, options))
-    }
-
     /// The observed order of a method ([`convergence`]).
     pub fn convergence<M: Integrator>(&self, method: &M) -> Convergence {
         let (t, dts) = (self.study_time(), self.convergence_steps());
@@ -198,27 +165,21 @@ impl BuiltinScene {
         self.work_precision_at(method, t_end, &self.work_precision_steps(), repeats)
     }
 
-    /// Error against cost at the steps `dts` ([`work_precision`]), to `t_end`.
-    pub fn work_precision_at<M: Integrator>(
-        &self,
-        method: &M,
-        t_end: f64,
-        dts: &[f64],
-        repeats: usize,
-    ) -> Vec<WorkPoint> {
-        with_scene!(self, s => work_precision(s, method, t_end, dts, repeats))
-    }
-
-    /// Error against cost over a range of tolerances ([`work_precision_adaptive`]), to `t_end`.
-    pub fn work_precision_adaptive<M: Integrator>(
-        &self,
-        method: &M,
-        t_end: f64,
-        rtols: &[f64],
-        atol_ratio: f64,
-        repeats: usize,
-    ) -> Result<Vec<WorkPoint>, AdaptiveError> {
-        with_scene!(self, s => work_precision_adaptive(s, method, t_end, rtols, atol_ratio, repeats))
+    forward! {
+        /// Runs a method.
+        fn run<M: Integrator>(method: &M, dt: f64, steps: usize) -> Run => run;
+        /// [`run`](Self::run) with a progress callback ([`run_with_progress`]).
+        fn run_with_progress<M: Integrator>(method: &M, dt: f64, steps: usize, progress: &dyn Fn(usize)) -> Run => run_with_progress;
+        /// [`run_with_progress`], streaming samples to `sampling` ([`run_sampled`]).
+        fn run_sampled<M: Integrator, E>(method: &M, dt: f64, steps: usize, progress: &dyn Fn(usize), sampling: Sampling<'_, E>) -> Result<Run, E> => run_sampled;
+        /// Runs a method adaptively ([`run_adaptive`]).
+        fn run_adaptive<M: Integrator>(method: &M, options: &AdaptiveOptions) -> Result<(Run, Vec<StepRecord>), AdaptiveError> => run_adaptive;
+        /// [`run_adaptive`](Self::run_adaptive), streaming samples to `sampling` ([`run_adaptive_sampled`]).
+        fn run_adaptive_sampled<M: Integrator, E>(method: &M, options: &AdaptiveOptions, sampling: Sampling<'_, E>) -> Result<(Run, Vec<StepRecord>), SampledError<E>> => run_adaptive_sampled;
+        /// Error against cost at the steps `dts` ([`work_precision`]), to `t_end`.
+        fn work_precision_at<M: Integrator>(method: &M, t_end: f64, dts: &[f64], repeats: usize) -> Vec<WorkPoint> => work_precision;
+        /// Error against cost over a range of tolerances ([`work_precision_adaptive`]), to `t_end`.
+        fn work_precision_adaptive<M: Integrator>(method: &M, t_end: f64, rtols: &[f64], atol_ratio: f64, repeats: usize) -> Result<Vec<WorkPoint>, AdaptiveError> => work_precision_adaptive;
     }
 
     /// The exact `(x(t), v(t))`, component by component, where the scene has one.
