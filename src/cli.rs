@@ -325,15 +325,8 @@ pub struct PlotArgs {
     /// region: shade the order star, where |R(z)| > |e^z|.
     #[arg(long)]
     pub order_star: bool,
-    /// Upper end of Ω = Δt·√K (at most 1e8; default: the kind's).
-    #[arg(long, value_name = "W", value_parser = positive_scaled, allow_negative_numbers = true)]
-    pub omega_max: Option<f64>,
-    /// Upper end of δ = Δt·D (at most 1e8; default: the kind's).
-    #[arg(long, value_name = "D", value_parser = positive_scaled, allow_negative_numbers = true)]
-    pub delta_max: Option<f64>,
-    /// Samples per axis of maps and regions (8 to 2000).
-    #[arg(long, short, value_name = "N", default_value_t = 400, value_parser = clap::value_parser!(u32).range(8..=2000))]
-    pub resolution: u32,
+    #[command(flatten)]
+    pub axes: AxesArgs,
     #[command(flatten)]
     pub tolerance: ToleranceArg,
     /// The scene of the kinds that run one (energy, trajectory, work-precision,
@@ -353,6 +346,27 @@ pub struct PlotArgs {
     /// work-precision: adaptive methods, tolerances, error, cost, timings and peers.
     #[command(flatten)]
     pub work: WorkArgs,
+    #[command(flatten)]
+    pub family_kind: FamilyKindArgs,
+}
+
+/// How far the Ω and δ axes of `steplab plot` reach, and how finely maps sample them.
+#[derive(Debug, Args)]
+pub struct AxesArgs {
+    /// Upper end of Ω = Δt·√K (at most 1e8; default: the kind's).
+    #[arg(long, value_name = "W", value_parser = positive_scaled, allow_negative_numbers = true)]
+    pub omega_max: Option<f64>,
+    /// Upper end of δ = Δt·D (at most 1e8; default: the kind's).
+    #[arg(long, value_name = "D", value_parser = positive_scaled, allow_negative_numbers = true)]
+    pub delta_max: Option<f64>,
+    /// Samples per axis of maps and regions (8 to 2000).
+    #[arg(long, short, value_name = "N", default_value_t = 400, value_parser = clap::value_parser!(u32).range(8..=2000))]
+    pub resolution: u32,
+}
+
+/// The options only the `family` kind of `steplab plot` reads.
+#[derive(Debug, Args)]
+pub struct FamilyKindArgs {
     /// family: Ω = Δt·√K of the period error and damping ratio (at most 1e8; default 0.5).
     #[arg(long, value_name = "W", value_parser = positive_scaled, allow_negative_numbers = true)]
     pub omega: Option<f64>,
@@ -624,13 +638,21 @@ pub struct AdaptiveArgs {
     pub max_steps: u64,
 }
 
+/// `--scene` of a command that measures errors against the exact solution,
+/// and the scene's parameters.
 #[derive(Debug, Args)]
-pub struct StudyArgs {
+pub struct StudiedSceneArgs {
     /// projectile, oscillator, damped, orbit or pendulum: the scenes with an exact solution.
     #[arg(long, value_name = "NAME", long_help = format!("projectile, oscillator, damped, orbit or pendulum: the scenes with an exact solution to measure errors against. {SCENE_HELP}"), value_parser = clap::builder::PossibleValuesParser::new(steplab::scene::EXACT_SCENE_NAMES))]
     pub scene: String,
     #[command(flatten)]
     pub params: SceneArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct StudyArgs {
+    #[command(flatten)]
+    pub studied: StudiedSceneArgs,
     /// Method spec (repeatable); all built-in methods when omitted.
     #[arg(long, short, value_name = "M", value_parser = parse_method)]
     pub method: Vec<Method>,
@@ -674,11 +696,8 @@ pub enum CostArg {
 
 #[derive(Debug, Args)]
 pub struct WorkPrecisionArgs {
-    /// projectile, oscillator, damped, orbit or pendulum: the scenes with an exact solution.
-    #[arg(long, value_name = "NAME", long_help = format!("projectile, oscillator, damped, orbit or pendulum: the scenes with an exact solution to measure errors against. {SCENE_HELP}"), value_parser = clap::builder::PossibleValuesParser::new(steplab::scene::EXACT_SCENE_NAMES))]
-    pub scene: String,
     #[command(flatten)]
-    pub params: SceneArgs,
+    pub studied: StudiedSceneArgs,
     /// Method run with fixed steps, twelve Δt halving by √2 from 4× the
     /// scene's default (repeatable). With neither -m nor --adaptive: every
     /// built-in method with fixed steps, and dopri5 and bs3 adaptive too.

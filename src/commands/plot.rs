@@ -25,9 +25,9 @@ fn request(a: &PlotArgs, kind: &str) -> Result<Request, Failure> {
     let show = steplab::scene::FireworksOptions::default();
     Ok(Request {
         methods,
-        omega_max: a.omega_max,
-        delta_max: a.delta_max,
-        resolution: a.resolution as usize,
+        omega_max: a.axes.omega_max,
+        delta_max: a.axes.delta_max,
+        resolution: a.axes.resolution as usize,
         tolerance: a.tolerance.tolerance,
         x: a.x,
         overlay: a.overlay,
@@ -41,8 +41,8 @@ fn request(a: &PlotArgs, kind: &str) -> Result<Request, Failure> {
         family: a.family.clone(),
         family_values,
         points: a.points.map(|p| p as usize),
-        omega: a.omega,
-        plane: a.plane,
+        omega: a.family_kind.omega,
+        plane: a.family_kind.plane,
         fireworks: Some(steplab::scene::FireworksOptions {
             seed: a.params.seed,
             rockets: a.params.particles.map_or(show.rockets, |p| p as usize),

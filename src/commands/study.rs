@@ -13,7 +13,7 @@ use crate::cli::{CostArg, ErrorArg, StudyArgs, WorkArgs, WorkPrecisionArgs};
 use crate::export::{self, Cell, Laid, Table};
 
 pub fn work_precision(a: WorkPrecisionArgs, out: &mut impl Write) -> Result<(), Failure> {
-    let scene = studied_scene(&a.scene, &a.params)?;
+    let scene = studied_scene(&a.studied.scene, &a.studied.params)?;
     let t_end = a.t_end.unwrap_or_else(|| scene.study_time());
     let mut options = study_options(&a.work)?;
     let fixed = if a.method.is_empty() && options.adaptive.is_empty() {
@@ -122,7 +122,7 @@ fn read_peer_file(path: &Path) -> Result<PeerSet, Failure> {
 }
 
 pub fn converge(a: StudyArgs, out: &mut impl Write) -> Result<(), Failure> {
-    let scene = studied_scene(&a.scene, &a.params)?;
+    let scene = studied_scene(&a.studied.scene, &a.studied.params)?;
     let methods = all_if_empty(a.method);
     let results: Vec<steplab::scene::Convergence> =
         methods.iter().map(|m| scene.convergence(m)).collect();
