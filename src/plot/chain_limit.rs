@@ -143,6 +143,23 @@ fn caption(drawn: &[String], worst: f64, unconditional: &[String], unstable: &[S
     caption
 }
 
+/// `legend` with the methods drawn without a line: those stable and those
+/// unstable for every Δt.
+fn unlined(mut legend: Legend, unconditional: &[String], unstable: &[String]) -> Legend {
+    for (names, why) in [
+        (unconditional, "No line, stable for every Δt:"),
+        (unstable, "No line, unstable for every Δt:"),
+    ] {
+        if !names.is_empty() {
+            legend = legend.entry(why, Swatch::Blank);
+        }
+        for n in names {
+            legend = legend.entry(format!("  {n}"), Swatch::Blank);
+        }
+    }
+    legend
+}
+
 fn build(request: &Request) -> Result<Plot, PlotError> {
     let methods = request.methods_or(Method::seed);
     // A coarser scan than the default: each point is a 2N × 2N eigenproblem,
@@ -173,7 +190,7 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
         .par_iter()
         .map(|(m, _, _)| chain_limits(m, &options))
         .collect();
-    let (panel, mut legend) = chart(&finite, &measured);
+    let (panel, legend) = chart(&finite, &measured);
     let drawn: Vec<String> = finite.iter().map(|(m, _, _)| m.name()).collect();
     let left_out = |pick: fn(&Limit) -> bool| -> Vec<String> {
         methods
@@ -186,17 +203,7 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
     let unconditional = left_out(|l| *l == Limit::Unbounded);
     let unstable = left_out(|l| *l == Limit::Finite(0.0));
     // Named in the legend too, so that the caption names nothing the legend lacks.
-    for (names, why) in [
-        (&unconditional, "No line, stable for every Δt:"),
-        (&unstable, "No line, unstable for every Δt:"),
-    ] {
-        if !names.is_empty() {
-            legend = legend.entry(why, Swatch::Blank);
-        }
-        for n in names {
-            legend = legend.entry(format!("  {n}"), Swatch::Blank);
-        }
-    }
+    let legend = unlined(legend, &unconditional, &unstable);
     let caption = caption(
         &drawn,
         worst_gap(&finite, &measured),

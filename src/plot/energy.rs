@@ -109,6 +109,21 @@ fn divergence_marks(traces: &[Trace], series: &[usize]) -> Vec<Layer> {
         .collect()
 }
 
+/// Each method's error curve, in its series, under its name.
+fn curves(names: &[String], traces: &[Trace], series: &[usize]) -> Vec<Curve> {
+    names
+        .iter()
+        .zip(traces)
+        .zip(series)
+        .map(|((name, t), s)| Curve {
+            label: name.clone(),
+            series: *s,
+            points: t.points.clone(),
+            limit: None,
+        })
+        .collect()
+}
+
 fn build(request: &Request) -> Result<Plot, PlotError> {
     let methods = request.methods_or(Method::seed);
     let scene = scene_with_energy(request)?;
@@ -130,18 +145,8 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
         .collect();
     let series = method_series(&methods);
     let names: Vec<String> = methods.iter().map(Method::name).collect();
-    let curves: Vec<Curve> = names
-        .iter()
-        .zip(&traces)
-        .zip(&series)
-        .map(|((name, t), s)| Curve {
-            label: name.clone(),
-            series: *s,
-            points: t.points.clone(),
-            limit: None,
-        })
-        .collect();
-    let (layers, mut legend) = curve_layers(&curves, Legend::titled("Method"));
+    let (layers, mut legend) =
+        curve_layers(&curves(&names, &traces, &series), Legend::titled("Method"));
     // The span asked for (the run's whole steps may end a fraction of a step short).
     let x_max = t_end / unit;
     let bounds = bounds(&scene, &methods, dt);

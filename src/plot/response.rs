@@ -265,28 +265,42 @@ fn facts(names: &[String], computed: &[Computed], undamped_shown: bool) -> Vec<S
     facts
 }
 
-fn build(request: &Request, quantity: Quantity) -> Result<Plot, PlotError> {
-    let methods = request.methods_or(|| match request.x {
+/// The methods drawn when none are named: the seed methods against Ω, the
+/// structural-dynamics members against Δt/T.
+fn default_methods(x: XQuantity) -> Vec<Method> {
+    match x {
         XQuantity::Omega => Method::seed(),
         XQuantity::PeriodRatio => STRUCTURAL_MEMBERS
             .iter()
             .map(|s| s.parse().expect("a built-in member"))
             .collect(),
-    });
-    let layout = layout(quantity, request.x, request.omega_max);
-    // Ω per unit of the horizontal axis.
-    let omega_per_x = match request.x {
+    }
+}
+
+/// Ω per unit of the horizontal axis.
+fn omega_per_x(x: XQuantity) -> f64 {
+    match x {
         XQuantity::Omega => 1.0,
         XQuantity::PeriodRatio => std::f64::consts::TAU,
-    };
+    }
+}
+
+/// Each method's stability limit and its curve of `quantity` sampled over
+/// the horizontal axis of `layout`.
+fn compute(
+    request: &Request,
+    methods: &[Method],
+    quantity: Quantity,
+    layout: &Layout,
+) -> Vec<Computed> {
     let (lo, hi, log_x) = layout.x;
     let xs = samples(if log_x { lo } else { lo.max(0.0) }, hi, SAMPLES, log_x);
     let options = LimitOptions {
         tolerance: request.tolerance,
         ..LimitOptions::default()
     };
-    let series = method_series(&methods);
-    let computed: Vec<Computed> = methods
+    let omega_per_x = omega_per_x(request.x);
+    methods
         .par_iter()
         .map(|m| {
             let limit = omega_stable(m, &options);
@@ -296,7 +310,15 @@ fn build(request: &Request, quantity: Quantity) -> Result<Plot, PlotError> {
                 .collect();
             (limit, points)
         })
-        .collect();
+        .collect()
+}
+
+fn build(request: &Request, quantity: Quantity) -> Result<Plot, PlotError> {
+    let methods = request.methods_or(|| default_methods(request.x));
+    let layout = layout(quantity, request.x, request.omega_max);
+    let hi = layout.x.1;
+    let series = method_series(&methods);
+    let computed = compute(request, &methods, quantity, &layout);
     let names: Vec<String> = methods.iter().map(Method::name).collect();
     let curves: Vec<Curve> = methods
         .iter()
@@ -306,7 +328,7 @@ fn build(request: &Request, quantity: Quantity) -> Result<Plot, PlotError> {
             label: m.name(),
             series: *s,
             points: points.clone(),
-            limit: limit_along(*limit, 1.0 / omega_per_x).filter(|x| *x < hi),
+            limit: limit_along(*limit, 1.0 / omega_per_x(request.x)).filter(|x| *x < hi),
         })
         .collect();
     let (layers, legend) = curve_layers(&curves, Legend::titled("Method"));

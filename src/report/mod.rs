@@ -362,34 +362,8 @@ fn study_entries(options: &ReportOptions, base: &Request) -> Vec<Entry> {
         let file = format!("convergence-{}.svg", s.name());
         entries.push(Entry::new(file, "convergence", scene(s)));
     }
-    let named = |default: Vec<Method>| named_or(options, default);
-    let embedded = |methods: Vec<Method>| -> Vec<Method> {
-        methods
-            .into_iter()
-            .filter(|m| m.embedded_order().is_some())
-            .collect()
-    };
-    let peers = orbit_peers().expect("the committed peer file parses");
-    let adaptive = Request {
-        methods: named(vec![Method::Rk4, Method::Dopri5]),
-        scene: Some(BuiltinScene::Orbit(Orbit::new(peers.eccentricity))),
-        t_end: Some(peers.t_end),
-        study: StudyOptions {
-            adaptive: embedded(named(vec![Method::Dopri5, Method::Bs3])),
-            peers: Some(Peers {
-                file: "data/peers/orbit.csv".into(),
-                set: peers,
-            }),
-            ..StudyOptions::default()
-        },
-        ..base.clone()
-    };
-    entries.push(Entry::new(
-        "work-precision-orbit-adaptive.svg",
-        "work-precision",
-        adaptive,
-    ));
-    let controlled = embedded(named(plot::controller_methods()));
+    entries.push(adaptive_orbit_entry(options, base));
+    let controlled = embedded(named_or(options, plot::controller_methods()));
     if !controlled.is_empty() {
         let request = Request {
             methods: controlled,
@@ -401,9 +375,49 @@ fn study_entries(options: &ReportOptions, base: &Request) -> Vec<Entry> {
             request,
         ));
     }
+    entries.push(compositions_entry(options, base));
+    entries
+}
+
+/// The methods of `methods` with an embedded pair, which can step adaptively.
+fn embedded(methods: Vec<Method>) -> Vec<Method> {
+    methods
+        .into_iter()
+        .filter(|m| m.embedded_order().is_some())
+        .collect()
+}
+
+/// Fixed and adaptive steps on the orbit beside the committed peers, at
+/// their eccentricity and span.
+fn adaptive_orbit_entry(options: &ReportOptions, base: &Request) -> Entry {
+    let peers = orbit_peers().expect("the committed peer file parses");
+    let request = Request {
+        methods: named_or(options, vec![Method::Rk4, Method::Dopri5]),
+        scene: Some(BuiltinScene::Orbit(Orbit::new(peers.eccentricity))),
+        t_end: Some(peers.t_end),
+        study: StudyOptions {
+            adaptive: embedded(named_or(options, vec![Method::Dopri5, Method::Bs3])),
+            peers: Some(Peers {
+                file: "data/peers/orbit.csv".into(),
+                set: peers,
+            }),
+            ..StudyOptions::default()
+        },
+        ..base.clone()
+    };
+    Entry::new(
+        "work-precision-orbit-adaptive.svg",
+        "work-precision",
+        request,
+    )
+}
+
+/// The compositions' energy error against cost over ten orbits of e = 0.6.
+fn compositions_entry(options: &ReportOptions, base: &Request) -> Entry {
     let orbits = 10.0;
-    let compositions = Request {
-        methods: named(
+    let request = Request {
+        methods: named_or(
+            options,
             COMPOSITIONS
                 .iter()
                 .map(|s| s.parse().expect("a built-in spec"))
@@ -418,12 +432,7 @@ fn study_entries(options: &ReportOptions, base: &Request) -> Vec<Entry> {
         },
         ..base.clone()
     };
-    entries.push(Entry::new(
-        "compositions-energy.svg",
-        "work-precision",
-        compositions,
-    ));
-    entries
+    Entry::new("compositions-energy.svg", "work-precision", request)
 }
 
 /// How many progress steps [`render`] reports.
