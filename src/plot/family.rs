@@ -298,8 +298,10 @@ fn groups<'a>(family: &Family, members: &'a [Member]) -> Vec<(String, Vec<&'a Me
 /// The charts of one family: its members grouped into curves.
 struct Charts<'a> {
     family: &'a Family,
+    /// The Ω of the period error and the damping ratio.
     omega: f64,
     members: &'a [Member],
+    /// The members of each curve, under its label.
     groups: Vec<(String, Vec<&'a Member>)>,
     /// How many members have an unbounded Ω_stable.
     unbounded: usize,

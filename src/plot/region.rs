@@ -93,9 +93,11 @@ struct Regions {
     names: Vec<String>,
     /// Each method's real (δ_stable) and imaginary (Ω_stable) limit.
     limits: Vec<(Limit, Limit)>,
+    /// The part of the complex plane drawn, and its nodes.
     window: Window,
     /// |R(z)| at each of the window's nodes, per method.
     moduli: Vec<Vec<f64>>,
+    /// Round-off tolerance of |R(z)| ≤ 1.
     tol: f64,
     /// Each method's stability intervals on the axes, for the caption.
     intervals: Vec<String>,

@@ -82,9 +82,11 @@ impl View {
 
 /// What every panel shares: the view, the window and the exact path.
 struct Frame {
+    /// What each panel shows of the state.
     view: View,
     /// The exact path with a margin, when the scene has an exact solution.
     window: Option<((f64, f64), (f64, f64))>,
+    /// The exact path as drawn, when the scene has an exact solution.
     exact: Option<Vec<(f64, f64)>>,
     /// The scene is the orbit, whose centre of attraction is drawn.
     orbit: bool,
