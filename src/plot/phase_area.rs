@@ -6,7 +6,7 @@
 
 use rayon::prelude::*;
 
-use super::series::{method_series, short};
+use super::series::{builtin_methods, method_series, short};
 use super::{Kind, Plot, PlotError, Request, phrase};
 use crate::analysis::amplification_matrix;
 use crate::figure::{Axis, Figure, Ink, Layer, Legend, Panel, Stroke, Swatch};
@@ -274,12 +274,7 @@ fn caption(names: &[String], moved: &[Moved], dt: f64, shots: &[usize], steps: u
 }
 
 fn build(request: &Request) -> Result<Plot, PlotError> {
-    let methods = request.methods_or(|| {
-        METHODS
-            .iter()
-            .map(|m| m.parse().expect("a built-in method"))
-            .collect()
-    });
+    let methods = request.methods_or(|| builtin_methods(&METHODS));
     let dt = request.dt.unwrap_or(DT);
     let steps = steps_to(request.t_end.unwrap_or(T_END), dt);
     let shots = snapshots(steps);

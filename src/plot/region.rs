@@ -5,7 +5,7 @@
 use rayon::prelude::*;
 
 use super::contour::boundary;
-use super::series::{method_series, same_values, samples, twin_style, twins};
+use super::series::{builtin_methods, method_series, same_values, samples, twin_style, twins};
 use super::{Kind, Plot, PlotError, Request, phrase};
 use crate::analysis::{Limit, LimitOptions, is_first_order, limits, stability_modulus};
 use crate::figure::{Axis, Figure, Ink, Layer, Legend, Marker, Panel, Shape, Stroke, Swatch};
@@ -106,12 +106,7 @@ struct Regions {
 impl Regions {
     /// The methods asked for (or the default ones) and what they draw.
     fn of(request: &Request) -> Result<Regions, PlotError> {
-        let methods = request.methods_or(|| {
-            DEFAULT_METHODS
-                .iter()
-                .map(|s| s.parse().expect("a built-in method"))
-                .collect()
-        });
+        let methods = request.methods_or(|| builtin_methods(&DEFAULT_METHODS));
         check_first_order(&methods)?;
         let options = LimitOptions {
             tolerance: request.tolerance,

@@ -6,7 +6,7 @@
 
 use rayon::prelude::*;
 
-use super::series::{Curve, curve_layers, limit_along, method_series, samples};
+use super::series::{Curve, builtin_methods, curve_layers, limit_along, method_series, samples};
 use super::{Kind, Plot, PlotError, Request, XQuantity, capitalised, phrase};
 use crate::analysis::{Limit, LimitOptions, omega_stable, rho_infinity, spectrum};
 use crate::figure::{Axis, Figure, Ink, Layer, Legend, Marker, Panel, Shape, Stroke, Swatch};
@@ -270,10 +270,7 @@ fn facts(names: &[String], computed: &[Computed], undamped_shown: bool) -> Vec<S
 fn default_methods(x: XQuantity) -> Vec<Method> {
     match x {
         XQuantity::Omega => Method::seed(),
-        XQuantity::PeriodRatio => STRUCTURAL_MEMBERS
-            .iter()
-            .map(|s| s.parse().expect("a built-in member"))
-            .collect(),
+        XQuantity::PeriodRatio => builtin_methods(&STRUCTURAL_MEMBERS),
     }
 }
 

@@ -6,6 +6,14 @@ use crate::analysis::Limit;
 use crate::figure::{Dash, Ink, Layer, Legend, Marker, Shape, Stroke, Swatch};
 use crate::method::Method;
 
+/// The methods of the built-in `specs`, in order: a kind's own set.
+pub(crate) fn builtin_methods(specs: &[&str]) -> Vec<Method> {
+    specs
+        .iter()
+        .map(|s| s.parse().expect("a built-in spec"))
+        .collect()
+}
+
 /// The series index of each of `methods` (its colour, and in print its dash):
 /// a built-in method's place among the built-ins, so that it looks the same in
 /// every figure; other methods after them. Where two of `methods` would share

@@ -355,21 +355,27 @@ fn classes_legend(failed: bool) -> Legend {
         .entry("overdamped above", Swatch::Blank)
 }
 
+/// `fact` of each method and its limits, joined by semicolons.
+fn each_method(
+    names: &[String],
+    limits: &[Limits],
+    fact: impl Fn(&str, &Limits) -> String,
+) -> String {
+    let facts: Vec<String> = names.iter().zip(limits).map(|(n, l)| fact(n, l)).collect();
+    facts.join("; ")
+}
+
 /// The maps' caption: what the classes are and each method's limits, with
 /// a note on the grey cells when a step `failed`.
 fn maps_caption(names: &[String], limits: &[Limits], failed: bool) -> String {
-    let facts: Vec<String> = names
-        .iter()
-        .zip(limits)
-        .map(|(name, l)| {
-            format!(
-                "{name} is stable for {} (oscillation) and {} (damping), monotone for {}",
-                below("Ω", l.omega_stable),
-                below("δ", l.delta_stable),
-                below("δ", l.delta_monotone)
-            )
-        })
-        .collect();
+    let facts = each_method(names, limits, |name, l| {
+        format!(
+            "{name} is stable for {} (oscillation) and {} (damping), monotone for {}",
+            below("Ω", l.omega_stable),
+            below("δ", l.delta_stable),
+            below("δ", l.delta_monotone)
+        )
+    });
     format!(
         "The (Ω, δ) = (Δt·√K, Δt·D) plane{}, each point classed by the eigenvalues of G: unstable (amplitudes grow), \
          stable and oscillating, or stable with monotone decay. On the axes {}. Above the dashed line δ = 2Ω the exact \
@@ -379,7 +385,7 @@ fn maps_caption(names: &[String], limits: &[Limits], failed: bool) -> String {
         } else {
             format!(" for {}", phrase(names))
         },
-        facts.join("; "),
+        facts,
         if failed {
             " Grey: the implicit step is singular there."
         } else {
@@ -417,24 +423,20 @@ fn overlay_key(legend: Legend) -> Legend {
 
 /// The overlay's caption: what its lines are and each method's limits.
 fn overlay_caption(names: &[String], limits: &[Limits]) -> String {
-    let facts: Vec<String> = names
-        .iter()
-        .zip(limits)
-        .map(|(name, l)| {
-            format!(
-                "{name}: Ω_stable {}, δ_stable {}, δ_monotone {}",
-                value(l.omega_stable),
-                value(l.delta_stable),
-                value(l.delta_monotone)
-            )
-        })
-        .collect();
+    let facts = each_method(names, limits, |name, l| {
+        format!(
+            "{name}: Ω_stable {}, δ_stable {}, δ_monotone {}",
+            value(l.omega_stable),
+            value(l.delta_stable),
+            value(l.delta_monotone)
+        )
+    });
     format!(
         "The boundaries of the stable region (solid) and of the monotone region (dashed) of {} in the (Ω, δ) = \
          (Δt·√K, Δt·D) plane; each line separates where the method is stable (or monotone) from where it is not, and its limits are \
          marked on the axes. {}.",
         phrase(names),
-        facts.join("; ")
+        facts
     )
 }
 
