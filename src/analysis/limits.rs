@@ -12,10 +12,14 @@
 //! is unstable for every Δt but only by `ρ − 1 = O(Ω²)` (forward Euler on the
 //! oscillator) looks stable below `Ω ≈ √tol`. Such a boundary is an artefact of
 //! the tolerance, and is recognised as one: it moves when the tolerance does.
-//! The limit is searched again with `tol × ARTEFACT_TOLERANCE_FACTOR`; a real
-//! boundary stays put (it moves by about `tol/slope`), an artefact moves by a
-//! power of the factor. When it moves by more than [`ARTEFACT_SHIFT`] the
-//! limit is reported as 0: unstable for every Δt > 0.
+//! The limit is searched again with a looser tolerance ([`artefact_tolerance`]:
+//! `tol × ARTEFACT_TOLERANCE_FACTOR`, at most 10⁻⁶, at least `10·tol`); a real
+//! boundary stays put (it moves by about the loose tolerance over its slope),
+//! an artefact moves by a power of the ratio (√10 at least for `ρ − 1 = O(Ω²)`).
+//! When it moves by more than [`ARTEFACT_SHIFT`] the limit is reported as 0:
+//! unstable for every Δt > 0. The cap keeps a real boundary still when the
+//! tolerance itself is large: with `--tolerance 1e-4` a loose tolerance of
+//! 0.1 moved RK4's Ω limit by more than 1 % and called it an artefact.
 
 use serde::{Serialize, Serializer};
 
@@ -198,6 +202,12 @@ fn boundary(holds: &impl Fn(f64, f64) -> bool, tol: f64, options: &LimitOptions)
     Limit::Unbounded
 }
 
+/// The looser tolerance a limit is searched with again to tell a real
+/// boundary from an artefact of `tol` (see the module docs).
+pub(crate) fn artefact_tolerance(tol: f64) -> f64 {
+    (tol * ARTEFACT_TOLERANCE_FACTOR).min(1e-6).max(10.0 * tol)
+}
+
 /// The limit of `holds`, with tolerance artefacts reported as 0 (see the module docs).
 pub fn limit_of(holds: impl Fn(f64, f64) -> bool, options: &LimitOptions) -> Limit {
     let strict = boundary(&holds, options.tolerance, options);
@@ -207,11 +217,7 @@ pub fn limit_of(holds: impl Fn(f64, f64) -> bool, options: &LimitOptions) -> Lim
     if value == 0.0 {
         return strict;
     }
-    let loose = boundary(
-        &holds,
-        options.tolerance * ARTEFACT_TOLERANCE_FACTOR,
-        options,
-    );
+    let loose = boundary(&holds, artefact_tolerance(options.tolerance), options);
     let moved = match loose {
         Limit::Finite(l) => (l - value).abs() > ARTEFACT_SHIFT * value,
         Limit::Unbounded => true,

@@ -277,3 +277,45 @@ fn hht_with_alpha_zero_decays_monotonically_up_to_two_exactly() {
         assert_eq!(classify(&g, 0.0, DEFAULT_TOLERANCE), class, "δ = {delta}");
     }
 }
+
+/// A looser tolerance only widens what counts as stable, so a real limit
+/// never falls as the tolerance grows: RK4's 2√2 (≈ 2.8284271) and
+/// symplectic Euler's 2 hold from 1e-12 to 1e-3, each within the tolerance's
+/// own reach of the exact value. Forward Euler on the oscillator
+/// (ρ² = 1 + Ω²) is unstable for every Δt at every tolerance: its apparent
+/// boundary √(2·tol) is an artefact.
+#[test]
+fn a_real_limit_stays_put_and_grows_with_the_tolerance() {
+    use steplab::analysis::{Limit, LimitOptions, limits};
+    use steplab::method::Method;
+    let at = |m: &Method, tol: f64| {
+        let o = LimitOptions {
+            tolerance: tol,
+            ..LimitOptions::default()
+        };
+        limits(m, &o).omega_stable
+    };
+    for (m, exact) in [(Method::Rk4, 8f64.sqrt()), (Method::SymplecticEuler, 2.0)] {
+        let mut previous = 0.0;
+        for tol in [1e-12, 1e-9, 1e-6, 1e-4, 1e-3] {
+            let Limit::Finite(l) = at(&m, tol) else {
+                panic!("{} unbounded at tol {tol}", m.name())
+            };
+            assert!(l >= previous, "{} at tol {tol}: {l} < {previous}", m.name());
+            assert!(l >= exact * (1.0 - 1e-9), "{} at tol {tol}: {l}", m.name());
+            assert!(
+                l <= exact * (1.0 + 10.0 * tol.sqrt()),
+                "{} at tol {tol}: {l}",
+                m.name()
+            );
+            previous = l;
+        }
+    }
+    for tol in [1e-12, 1e-9, 1e-6, 1e-4, 1e-3] {
+        assert_eq!(
+            at(&Method::ForwardEuler, tol),
+            Limit::Finite(0.0),
+            "tol {tol}"
+        );
+    }
+}
