@@ -351,24 +351,41 @@ impl BuiltinSweep<'_> {
         method.visit(Points(self))
     }
 
-    /// Every point in blocks of rows, as [`sweep_blocks`].
+    /// Every point in blocks of rows, as [`sweep_blocks`]; stops at the first
+    /// error `sink` returns, and returns it.
     pub fn blocks<E>(
         &self,
         method: &Method,
         sink: &mut dyn FnMut(&[SweepPoint]) -> Result<(), E>,
     ) -> Result<(), E> {
-        struct Blocks<'a, 'b, E> {
+        // The sweep itself is not generic in `E`: a caller's error type would
+        // otherwise compile every family's row kernels again in its crate.
+        let mut failure = None;
+        self.each_block(method, &mut |block| match sink(block) {
+            Ok(()) => Ok(()),
+            Err(e) => {
+                failure = Some(e);
+                Err(())
+            }
+        });
+        failure.map_or(Ok(()), Err)
+    }
+
+    /// [`blocks`](Self::blocks) with the error kept by the caller.
+    fn each_block(&self, method: &Method, sink: &mut dyn FnMut(&[SweepPoint]) -> Result<(), ()>) {
+        struct Blocks<'a, 'b> {
             sweep: &'a BuiltinSweep<'a>,
-            sink: &'b mut dyn FnMut(&[SweepPoint]) -> Result<(), E>,
+            sink: &'b mut dyn FnMut(&[SweepPoint]) -> Result<(), ()>,
         }
-        impl<E> MethodVisitor for Blocks<'_, '_, E> {
-            type Output = Result<(), E>;
-            fn visit<M: Integrator>(self, m: &M) -> Result<(), E> {
+        impl MethodVisitor for Blocks<'_, '_> {
+            type Output = ();
+            fn visit<M: Integrator>(self, m: &M) {
                 let s = self.sweep;
-                sweep_blocks(m, s.grid, s.tol, s.row_done, self.sink)
+                // The error is the caller's, kept in `blocks`.
+                let _ = sweep_blocks(m, s.grid, s.tol, s.row_done, self.sink);
             }
         }
-        method.visit(Blocks { sweep: self, sink })
+        method.visit(Blocks { sweep: self, sink });
     }
 
     /// Points per class, as [`sweep_counts`].
