@@ -2,9 +2,9 @@
 
 use std::path::PathBuf;
 
+use crate::analysis::{DEFAULT_MAX, DEFAULT_TOLERANCE, SCALED_MAX};
+use crate::method::Method;
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use steplab::analysis::{DEFAULT_MAX, DEFAULT_TOLERANCE, SCALED_MAX};
-use steplab::method::Method;
 
 /// How time integrators for particle motion behave: stability and monotone
 /// limits, period error, numerical damping and phase-space area, from each
@@ -318,7 +318,7 @@ pub struct PlotArgs {
     /// The horizontal quantity of spectral-radius, period-error and damping:
     /// omega (Ω = Δt·√K) or dt/T (the step in periods, Ω/2π).
     #[arg(long, value_name = "Q", default_value = "omega", value_parser = parse_x_quantity)]
-    pub x: steplab::plot::XQuantity,
+    pub x: crate::plot::XQuantity,
     /// stability: every method's stable and monotone boundaries as lines in one plane.
     #[arg(long)]
     pub overlay: bool,
@@ -332,7 +332,7 @@ pub struct PlotArgs {
     /// The scene of the kinds that run one (energy, trajectory, work-precision,
     /// convergence; controller: damped): projectile, oscillator, damped, orbit
     /// (default: the kind's).
-    #[arg(long, value_name = "NAME", value_parser = clap::builder::PossibleValuesParser::new(steplab::scene::SCENE_NAMES))]
+    #[arg(long, value_name = "NAME", value_parser = clap::builder::PossibleValuesParser::new(crate::scene::SCENE_NAMES))]
     pub scene: Option<String>,
     #[command(flatten)]
     pub params: SceneArgs,
@@ -377,7 +377,7 @@ pub struct FamilyKindArgs {
 
 /// The families of the catalogue, as `--family` takes them.
 fn family_names() -> Vec<&'static str> {
-    steplab::method::catalogue::families()
+    crate::method::catalogue::families()
         .map(|e| e.name)
         .collect()
 }
@@ -390,9 +390,9 @@ pub struct FamilyValues(pub Vec<(&'static str, String)>);
 
 impl FamilyValues {
     /// Every parameter key of the catalogue, once, in catalogue order.
-    fn keys() -> Vec<&'static steplab::method::Parameter> {
-        let mut seen: Vec<&'static steplab::method::Parameter> = Vec::new();
-        for p in steplab::method::catalogue::families().flat_map(|e| e.parameters) {
+    fn keys() -> Vec<&'static crate::method::Parameter> {
+        let mut seen: Vec<&'static crate::method::Parameter> = Vec::new();
+        for p in crate::method::catalogue::families().flat_map(|e| e.parameters) {
             if !seen.iter().any(|q| q.key == p.key) {
                 seen.push(p);
             }
@@ -401,16 +401,16 @@ impl FamilyValues {
     }
 
     /// The values given, by parameter key: a list `a,b,c` or a range `A:B`.
-    pub fn parsed(&self) -> Result<Vec<(String, steplab::plot::Values)>, String> {
+    pub fn parsed(&self) -> Result<Vec<(String, crate::plot::Values)>, String> {
         self.0
             .iter()
             .map(|(key, text)| {
                 let value = |t: &str| {
-                    steplab::method::parse_value(&format!("--{key}"), t).map_err(|e| e.to_string())
+                    crate::method::parse_value(&format!("--{key}"), t).map_err(|e| e.to_string())
                 };
                 let values = match text.split_once(':') {
-                    Some((a, b)) => steplab::plot::Values::Range(value(a)?, value(b)?),
-                    None => steplab::plot::Values::List(
+                    Some((a, b)) => crate::plot::Values::Range(value(a)?, value(b)?),
+                    None => crate::plot::Values::List(
                         text.split(',').map(value).collect::<Result<_, _>>()?,
                     ),
                 };
@@ -438,7 +438,7 @@ impl clap::FromArgMatches for FamilyValues {
 impl clap::Args for FamilyValues {
     fn augment_args(mut cmd: clap::Command) -> clap::Command {
         for p in FamilyValues::keys() {
-            let families: Vec<&str> = steplab::method::catalogue::families()
+            let families: Vec<&str> = crate::method::catalogue::families()
                 .filter(|e| e.parameters.iter().any(|q| q.key == p.key))
                 .map(|e| e.name)
                 .collect();
@@ -473,20 +473,20 @@ pub enum ThemeArg {
     Print,
 }
 
-impl From<ThemeArg> for steplab::figure::Theme {
+impl From<ThemeArg> for crate::figure::Theme {
     fn from(t: ThemeArg) -> Self {
         match t {
-            ThemeArg::Light => steplab::figure::Theme::Light,
-            ThemeArg::Dark => steplab::figure::Theme::Dark,
-            ThemeArg::Print => steplab::figure::Theme::Print,
+            ThemeArg::Light => crate::figure::Theme::Light,
+            ThemeArg::Dark => crate::figure::Theme::Dark,
+            ThemeArg::Print => crate::figure::Theme::Print,
         }
     }
 }
 
-fn parse_x_quantity(text: &str) -> Result<steplab::plot::XQuantity, String> {
+fn parse_x_quantity(text: &str) -> Result<crate::plot::XQuantity, String> {
     match text.trim() {
-        "omega" | "Ω" => Ok(steplab::plot::XQuantity::Omega),
-        "dt/T" | "dt/t" | "period" => Ok(steplab::plot::XQuantity::PeriodRatio),
+        "omega" | "Ω" => Ok(crate::plot::XQuantity::Omega),
+        "dt/T" | "dt/t" | "period" => Ok(crate::plot::XQuantity::PeriodRatio),
         _ => Err(format!(
             "'{text}' is not a horizontal quantity: give omega or dt/T"
         )),
@@ -502,7 +502,7 @@ fn parse_size(text: &str) -> Result<(u32, u32), String> {
         let v: u32 = t.trim().parse().map_err(|_| {
             format!("'{text}' is not a size: write WxH with whole numbers, e.g. 1200x800")
         })?;
-        let (lo, hi) = steplab::figure::SIZE_RANGE;
+        let (lo, hi) = crate::figure::SIZE_RANGE;
         if !(lo..=hi).contains(&v) {
             return Err(format!(
                 "{v} pixels is out of range: give {lo} to {hi} per side"
@@ -516,7 +516,7 @@ fn parse_size(text: &str) -> Result<(u32, u32), String> {
 #[derive(Debug, Args)]
 pub struct FamilyArgs {
     /// The family (`steplab methods` lists them with their parameters).
-    #[arg(value_name = "FAMILY", value_parser = clap::builder::PossibleValuesParser::new(steplab::plot::family_names()))]
+    #[arg(value_name = "FAMILY", value_parser = clap::builder::PossibleValuesParser::new(crate::plot::family_names()))]
     pub family: String,
     #[command(flatten)]
     pub values: FamilyValues,
@@ -566,7 +566,7 @@ pub struct SceneArgs {
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
     /// projectile, oscillator, damped, orbit, pendulum, chain or fireworks.
-    #[arg(long, value_name = "NAME", long_help = format!("projectile, oscillator, damped, orbit, pendulum, chain or fireworks. {SCENE_HELP}"), value_parser = clap::builder::PossibleValuesParser::new(steplab::scene::SCENE_NAMES))]
+    #[arg(long, value_name = "NAME", long_help = format!("projectile, oscillator, damped, orbit, pendulum, chain or fireworks. {SCENE_HELP}"), value_parser = clap::builder::PossibleValuesParser::new(crate::scene::SCENE_NAMES))]
     pub scene: String,
     #[command(flatten)]
     pub params: SceneArgs,
@@ -634,7 +634,7 @@ pub struct AdaptiveArgs {
     #[arg(long, value_name = "H", value_parser = positive_finite, allow_hyphen_values = true, requires = "adaptive")]
     pub min_dt: Option<f64>,
     /// Most attempted steps, accepted and rejected (with --adaptive); more is an error (exit 2).
-    #[arg(long, value_name = "N", default_value_t = steplab::scene::MAX_STEPS as u64, value_parser = step_count, allow_negative_numbers = true, requires = "adaptive")]
+    #[arg(long, value_name = "N", default_value_t = crate::scene::MAX_STEPS as u64, value_parser = step_count, allow_negative_numbers = true, requires = "adaptive")]
     pub max_steps: u64,
 }
 
@@ -643,7 +643,7 @@ pub struct AdaptiveArgs {
 #[derive(Debug, Args)]
 pub struct StudiedSceneArgs {
     /// projectile, oscillator, damped, orbit or pendulum: the scenes with an exact solution.
-    #[arg(long, value_name = "NAME", long_help = format!("projectile, oscillator, damped, orbit or pendulum: the scenes with an exact solution to measure errors against. {SCENE_HELP}"), value_parser = clap::builder::PossibleValuesParser::new(steplab::scene::EXACT_SCENE_NAMES))]
+    #[arg(long, value_name = "NAME", long_help = format!("projectile, oscillator, damped, orbit or pendulum: the scenes with an exact solution to measure errors against. {SCENE_HELP}"), value_parser = clap::builder::PossibleValuesParser::new(crate::scene::EXACT_SCENE_NAMES))]
     pub scene: String,
     #[command(flatten)]
     pub params: SceneArgs,
@@ -810,7 +810,7 @@ fn pendulum_rate(text: &str) -> Result<f64, String> {
 
 fn parse_method(text: &str) -> Result<Method, String> {
     text.parse()
-        .map_err(|e: steplab::method::SpecError| e.to_string())
+        .map_err(|e: crate::method::SpecError| e.to_string())
 }
 
 fn parse_number(text: &str) -> Result<f64, String> {
@@ -827,7 +827,7 @@ fn parse_number(text: &str) -> Result<f64, String> {
 /// A relative tolerance: finite, at least 100ε.
 fn tolerance(text: &str) -> Result<f64, String> {
     let v = parse_number(text)?;
-    if v < steplab::scene::MIN_RTOL {
+    if v < crate::scene::MIN_RTOL {
         return Err(format!(
             "{text} cannot be met: give a relative tolerance of at least 100ε = 2.2e-14 (below it the error estimate is round-off)"
         ));
@@ -889,7 +889,7 @@ fn parse_signed_range(text: &str) -> Result<(f64, f64), String> {
         .split_once(':')
         .ok_or_else(|| format!("'{text}' is not a range: write A:B, e.g. -1/3:0"))?;
     let value =
-        |t: &str| steplab::method::parse_value("the range's end", t).map_err(|e| e.to_string());
+        |t: &str| crate::method::parse_value("the range's end", t).map_err(|e| e.to_string());
     let (a, b) = (value(a)?, value(b)?);
     if a > b {
         return Err(format!(

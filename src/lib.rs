@@ -33,6 +33,9 @@
 //! `report`; `cli`, the default, the `steplab` binary).
 
 pub mod analysis;
+#[cfg(feature = "cli")]
+#[doc(hidden)]
+pub mod app;
 pub mod check;
 #[cfg(feature = "plot")]
 pub mod figure;
@@ -46,6 +49,16 @@ pub mod plot;
 pub mod report;
 pub mod scene;
 pub(crate) mod simd;
+
+// The command line (feature `cli`), run by `app::run`.
+#[cfg(feature = "cli")]
+mod cli;
+#[cfg(feature = "cli")]
+mod commands;
+#[cfg(feature = "cli")]
+mod export;
+#[cfg(feature = "cli")]
+mod outfile;
 
 /// A limit in Ω or δ: the value up to which a predicate holds, or unbounded
 /// up to the search maximum.

@@ -54,12 +54,14 @@ pub(crate) fn ln(x: f64) -> f64 {
 
 /// log₂ x.
 #[inline]
+#[cfg(feature = "plot")]
 pub(crate) fn log2(x: f64) -> f64 {
     libm::log2(x)
 }
 
 /// log₁₀ x.
 #[inline]
+#[cfg(feature = "plot")]
 pub(crate) fn log10(x: f64) -> f64 {
     libm::log10(x)
 }

@@ -2,8 +2,8 @@
 
 use std::io::Write;
 
+use crate::analysis::{Advice, Limit, SCALED_MAX, advise};
 use serde::Serialize;
-use steplab::analysis::{Advice, Limit, SCALED_MAX, advise};
 
 use super::{Failure, all_if_empty};
 use crate::cli::AdviseArgs;

@@ -2,8 +2,8 @@
 
 use std::io::Write;
 
+use crate::check::{self, Expect, Measured, Outcome};
 use serde::Serialize;
-use steplab::check::{self, Expect, Measured, Outcome};
 
 use super::Failure;
 use crate::cli::CheckArgs;
@@ -133,7 +133,7 @@ impl Tabular for Checked {
 
 pub fn run(a: CheckArgs, out: &mut impl Write) -> Result<u8, Failure> {
     let file = a.spec.display().to_string();
-    let text = steplab::input::read_capped(&a.spec).map_err(|e| {
+    let text = crate::input::read_capped(&a.spec).map_err(|e| {
         Failure::input(format!("cannot read the spec file '{file}': {e} (give the path of a TOML spec, e.g. examples/seed-limits.toml)"))
     })?;
     let spec = check::parse_spec(&text, &file).map_err(|e| Failure::input(e.to_string()))?;

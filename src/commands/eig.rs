@@ -2,8 +2,8 @@
 
 use std::io::Write;
 
+use crate::analysis::{Eigenvalue, Spectrum, spectrum};
 use serde::Serialize;
-use steplab::analysis::{Eigenvalue, Spectrum, spectrum};
 
 use super::Failure;
 use crate::cli::EigArgs;

@@ -3,7 +3,7 @@
 
 use std::io::Write;
 
-use steplab::plot::{Request, family_chart, family_members};
+use crate::plot::{Request, family_chart, family_members};
 
 use super::Failure;
 use crate::cli::FamilyArgs;

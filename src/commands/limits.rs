@@ -5,8 +5,8 @@ use std::io::Write;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use steplab::analysis::{LimitOptions, Limits, SpringDamper, StepLimits, limits, step_limits};
-use steplab::method::Method;
+use crate::analysis::{LimitOptions, Limits, SpringDamper, StepLimits, limits, step_limits};
+use crate::method::Method;
 
 use super::{Failure, all_if_empty};
 use crate::cli::LimitsArgs;

@@ -2,9 +2,9 @@
 
 use std::io::Write;
 
+use crate::analysis::cost_per_step;
+use crate::method::{Integrator, Method, MethodInfo};
 use serde::Serialize;
-use steplab::analysis::cost_per_step;
-use steplab::method::{Integrator, Method, MethodInfo};
 
 use super::{Failure, all_if_empty};
 use crate::cli::MethodsArgs;

@@ -16,7 +16,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::io::{self, BufWriter, Write};
 
-use steplab::method::Method;
+use crate::method::Method;
 
 use crate::cli::Command;
 use crate::export::exact;
@@ -96,7 +96,7 @@ pub fn run(command: Command) -> Result<u8, Failure> {
 /// Writes a plot's SVG at its own size (`--svg`; [`outfile::write`]: an
 /// existing file only with `--force`, never one of `inputs`).
 pub(crate) fn write_plot(
-    plot: &steplab::plot::Plot,
+    plot: &crate::plot::Plot,
     path: &std::path::Path,
     force: bool,
     inputs: &[std::path::PathBuf],

@@ -3,9 +3,9 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use steplab::figure::{RenderOptions, to_svg};
-use steplab::method::catalogue;
-use steplab::plot::{KINDS, Request, Values, kind};
+use crate::figure::{RenderOptions, to_svg};
+use crate::method::catalogue;
+use crate::plot::{KINDS, Request, Values, kind};
 
 use super::Failure;
 use crate::cli::PlotArgs;
@@ -22,7 +22,7 @@ fn request(a: &PlotArgs, kind: &str) -> Result<Request, Failure> {
     if kind != "family" {
         methods.extend(family_members(a, &family_values)?);
     }
-    let show = steplab::scene::FireworksOptions::default();
+    let show = crate::scene::FireworksOptions::default();
     Ok(Request {
         methods,
         omega_max: a.axes.omega_max,
@@ -43,7 +43,7 @@ fn request(a: &PlotArgs, kind: &str) -> Result<Request, Failure> {
         points: a.points.map(|p| p as usize),
         omega: a.family_kind.omega,
         plane: a.family_kind.plane,
-        fireworks: Some(steplab::scene::FireworksOptions {
+        fireworks: Some(crate::scene::FireworksOptions {
             seed: a.params.seed,
             rockets: a.params.particles.map_or(show.rockets, |p| p as usize),
             ..show
@@ -76,7 +76,7 @@ pub fn run(a: PlotArgs, out: &mut impl Write) -> Result<(), Failure> {
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("png"));
     let bytes = if png {
-        steplab::figure::png::png_from_svg(&svg, 1.0)
+        crate::figure::png::png_from_svg(&svg, 1.0)
             .map_err(|e| Failure::input(format!("cannot draw the PNG: {e}")))?
     } else {
         svg.into_bytes()
@@ -121,7 +121,7 @@ const MEMBER_POINTS: usize = 5;
 fn family_members(
     a: &PlotArgs,
     given_values: &[(String, Values)],
-) -> Result<Vec<steplab::Method>, Failure> {
+) -> Result<Vec<crate::Method>, Failure> {
     let given: Vec<&str> = a.values.0.iter().map(|(k, _)| *k).collect();
     let Some(name) = &a.family else {
         if let Some(k) = given.first() {

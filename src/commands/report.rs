@@ -2,13 +2,13 @@
 
 use std::io::Write;
 
-use steplab::report::ReportOptions;
+use crate::report::ReportOptions;
 
 use super::{Failure, progress_bar};
 use crate::cli::ReportArgs;
 
 pub fn run(a: ReportArgs, out: &mut impl Write) -> Result<(), Failure> {
-    steplab::report::check_target(&a.out).map_err(|e| {
+    crate::report::check_target(&a.out).map_err(|e| {
         Failure::input(format!(
             "cannot write the report into '{}': {e} (choose a writable folder with --out)",
             a.out.display()
@@ -16,7 +16,7 @@ pub fn run(a: ReportArgs, out: &mut impl Write) -> Result<(), Failure> {
     })?;
     let mut stems: Vec<(String, String)> = Vec::new();
     for m in &a.method {
-        let stem = steplab::report::file_stem(m);
+        let stem = crate::report::file_stem(m);
         if let Some((other, _)) = stems.iter().find(|(_, s)| *s == stem) {
             return Err(Failure::input(format!(
                 "-m {} and -m {other} would write the same figure files ({stem}): give each method once, under its own name",
@@ -26,12 +26,12 @@ pub fn run(a: ReportArgs, out: &mut impl Write) -> Result<(), Failure> {
         stems.push((m.name(), stem));
     }
     for k in &a.only {
-        steplab::plot::kind(k).map_err(|e| Failure::input(format!("--only: {e}")))?;
+        crate::plot::kind(k).map_err(|e| Failure::input(format!("--only: {e}")))?;
     }
     let options = ReportOptions {
         methods_named: !a.method.is_empty(),
         methods: if a.method.is_empty() {
-            steplab::method::Method::seed()
+            crate::method::Method::seed()
         } else {
             a.method
         },
@@ -41,10 +41,10 @@ pub fn run(a: ReportArgs, out: &mut impl Write) -> Result<(), Failure> {
         tolerance: a.tolerance.tolerance,
         only: a.only,
     };
-    let bar = progress_bar(steplab::report::progress_steps(), true, "rendering figures");
-    let files = steplab::report::render(options, &|| bar.inc(1)).map_err(Failure::input)?;
+    let bar = progress_bar(crate::report::progress_steps(), true, "rendering figures");
+    let files = crate::report::render(options, &|| bar.inc(1)).map_err(Failure::input)?;
     bar.finish_and_clear();
-    steplab::report::write_atomically(&a.out, &files).map_err(|e| {
+    crate::report::write_atomically(&a.out, &files).map_err(|e| {
         Failure::input(format!(
             "cannot write the report into '{}': {e} (choose a writable folder with --out)",
             a.out.display()

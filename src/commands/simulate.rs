@@ -2,12 +2,12 @@
 
 use std::io::Write;
 
-use serde_json::json;
-use steplab::method::Integrator;
-use steplab::scene::{
+use crate::method::Integrator;
+use crate::scene::{
     AdaptiveOptions, BuiltinScene, Chain, Fireworks, FireworksOptions, Orbit, Oscillator, Pendulum,
     Projectile, Run, Sample, SampledError, Sampling,
 };
+use serde_json::json;
 
 use super::{Failure, opt_exact, progress_bar};
 use crate::cli::{AdaptiveArgs, SceneArgs, SimulateArgs};
@@ -173,7 +173,7 @@ fn run_sampled(
         let steps = match (a.steps, a.t_end) {
             (Some(s), _) => s as usize,
             (None, Some(t_end)) => steps_to(t_end, dt)?,
-            (None, None) => steplab::scene::steps_to(scene.study_time(), dt),
+            (None, None) => crate::scene::steps_to(scene.study_time(), dt),
         };
         let bar = progress_bar(steps as u64, steps >= 1 << 22, "simulating");
         let progress = |n: usize| bar.set_position(n as u64);
@@ -393,7 +393,7 @@ fn check_fireworks(a: &SimulateArgs) -> Result<(), Failure> {
             "--trajectory writes one trajectory, and the fireworks are many particles: drop --trajectory, or choose another scene",
         ));
     }
-    if a.method.layout() != steplab::method::XV {
+    if a.method.layout() != crate::method::XV {
         return Err(Failure::input(format!(
             "--scene fireworks stores (x, v) per particle, and {} carries more ({}): choose a method on (x, v) from `steplab methods`",
             a.method,

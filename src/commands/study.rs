@@ -3,9 +3,9 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use steplab::method::Method;
-use steplab::plot::{Peers, StudyOptions, WorkStudy, convergence_plot};
-use steplab::scene::{CostKind, ErrorKind, PeerSet, WorkPoint, parse_peers};
+use crate::method::Method;
+use crate::plot::{Peers, StudyOptions, WorkStudy, convergence_plot};
+use crate::scene::{CostKind, ErrorKind, PeerSet, WorkPoint, parse_peers};
 
 use super::simulate::studied_scene;
 use super::{Failure, all_if_empty};
@@ -112,7 +112,7 @@ pub(crate) fn study_options(w: &WorkArgs) -> Result<StudyOptions, Failure> {
 }
 
 fn read_peer_file(path: &Path) -> Result<PeerSet, Failure> {
-    let text = steplab::input::read_capped(path).map_err(|e| {
+    let text = crate::input::read_capped(path).map_err(|e| {
         Failure::input(format!(
             "--peer {}: cannot read it: {e} (the committed one is data/peers/orbit.csv)",
             path.display()
@@ -124,7 +124,7 @@ fn read_peer_file(path: &Path) -> Result<PeerSet, Failure> {
 pub fn converge(a: StudyArgs, out: &mut impl Write) -> Result<(), Failure> {
     let scene = studied_scene(&a.studied.scene, &a.studied.params)?;
     let methods = all_if_empty(a.method);
-    let results: Vec<steplab::scene::Convergence> =
+    let results: Vec<crate::scene::Convergence> =
         methods.iter().map(|m| scene.convergence(m)).collect();
     if let Some(path) = &a.figure.svg {
         super::write_plot(

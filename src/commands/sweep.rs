@@ -2,8 +2,8 @@
 
 use std::io::Write;
 
+use crate::analysis::{self, BuiltinSweep, Grid, Interval, SweepPoint};
 use serde::Serialize;
-use steplab::analysis::{self, BuiltinSweep, Grid, Interval, SweepPoint};
 
 use super::{Failure, progress_bar};
 use crate::cli::{Format, SweepArgs, SweepFormat};

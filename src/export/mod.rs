@@ -17,8 +17,8 @@ pub mod text;
 
 use std::io::{self, Write};
 
+use crate::Limit;
 use serde::Serialize;
-use steplab::Limit;
 
 use crate::cli::Format;
 
