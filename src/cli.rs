@@ -168,8 +168,9 @@ pub struct LimitsArgs {
     /// Method spec (repeatable); all built-in methods when omitted.
     #[arg(long, short, value_name = "M", value_parser = parse_method)]
     pub method: Vec<Method>,
-    /// Search limits up to X (at most 1e8); beyond it a limit is reported as
-    /// unbounded (JSON null).
+    /// Scan for limits up to X (at most 1e8); past X only decades up to 1e8
+    /// are probed (a failure there is searched out), and a limit with none is
+    /// reported as unbounded (JSON null).
     #[arg(long, value_name = "X", default_value_t = DEFAULT_MAX, value_parser = positive_scaled, allow_negative_numbers = true)]
     pub max: f64,
     /// Also give the limits as time steps for a spring of stiffness K (M·x'' =

@@ -78,11 +78,14 @@ pub use analysis::Limit;
 /// use steplab::method::Leapfrog;
 /// use steplab::{Limit, LimitOptions, limits};
 ///
-/// // Leapfrog's Ω limit is 2: a search that stops at 1.5 sees no failure.
+/// // Leapfrog's Ω limit is 2: a scan that stops at 1.5 still finds it, from
+/// // the probe at 15 (past `max` only decades are probed).
 /// let short = LimitOptions { max: 1.5, ..LimitOptions::default() };
-/// assert_eq!(limits(&Leapfrog, &short).omega_stable, Limit::Unbounded);
-/// let full = limits(&Leapfrog, &LimitOptions::default()).omega_stable;
-/// assert!((full.value().unwrap() - 2.0).abs() < 1e-9);
+/// let w = limits(&Leapfrog, &short).omega_stable.value().unwrap();
+/// assert!((w - 2.0).abs() < 1e-9);
+/// // The trapezoidal rule fails nowhere up to 1e8: unbounded.
+/// let tr: steplab::Method = "trapezoidal".parse().unwrap();
+/// assert_eq!(limits(&tr, &short).omega_stable, Limit::Unbounded);
 /// ```
 #[doc(inline)]
 pub use analysis::LimitOptions;

@@ -40,7 +40,8 @@ use crate::method::Integrator;
 /// assert_ne!(classify(&g, 2.0, DEFAULT_TOLERANCE), Class::Unstable);
 /// ```
 pub const DEFAULT_TOLERANCE: f64 = 1e-12;
-/// Default upper end of the search: limits beyond it are reported as unbounded.
+/// Default end of the scan (past it only decades to 1e8 are probed; a limit
+/// with no failure there is unbounded).
 ///
 /// ```
 /// use steplab::analysis::{DEFAULT_MAX, Limit, LimitOptions, limits};
@@ -124,9 +125,10 @@ impl Serialize for Limit {
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LimitOptions {
-    /// Search up to this value; beyond it a limit is [`Limit::Unbounded`].
-    /// Values above [`SCALED_MAX`](super::SCALED_MAX) (1e8) search to 1e8 (the
-    /// command line refuses them).
+    /// Scan up to this value. Past it the predicate is probed a decade at a
+    /// time up to [`SCALED_MAX`](super::SCALED_MAX) (1e8), and a failure there
+    /// is searched out; with none, the limit is [`Limit::Unbounded`]. Values
+    /// above 1e8 scan to 1e8 (the command line refuses them).
     pub max: f64,
     /// Tolerance of `ρ ≤ 1 + tol`.
     pub tolerance: f64,
@@ -198,6 +200,22 @@ fn boundary(holds: &impl Fn(f64, f64) -> bool, tol: f64, options: &LimitOptions)
             return Limit::Finite(lo);
         }
         lo = hi;
+    }
+    // No failure up to `max`. A failure beyond it is still probed for, a
+    // decade at a time up to SCALED_MAX, and searched out where one is
+    // found: a Newmark member with β just below 1/4 is stable to Ω = 100.0
+    // and unstable from there (ρ∞ > 1), and "unbounded" would be wrong.
+    let mut probe = max;
+    while probe < super::SCALED_MAX {
+        probe = (probe * 10.0).min(super::SCALED_MAX);
+        if !holds(probe, tol) {
+            let beyond = LimitOptions {
+                ladder_start: max,
+                max: probe,
+                ..*options
+            };
+            return boundary(holds, tol, &beyond);
+        }
     }
     Limit::Unbounded
 }

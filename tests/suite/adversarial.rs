@@ -319,3 +319,29 @@ fn a_real_limit_stays_put_and_grows_with_the_tolerance() {
         );
     }
 }
+
+/// Newmark with γ = 1/2 and β < 1/4 is stable exactly for Ω < 1/√(γ/2 − β)
+/// (ρ∞ > 1 beyond): 10 for β = 0.24, 100 for β = 0.2499, 1000 for
+/// β = 0.249999. A limit past the scan's end (`--max 100`) is searched out,
+/// never reported as unbounded; the average-acceleration rule (β = 1/4)
+/// stays unbounded.
+#[test]
+fn a_limit_past_the_scan_is_found_not_called_unbounded() {
+    use steplab::analysis::{Limit, LimitOptions, limits};
+    use steplab::method::Method;
+    let omega = |beta: f64| {
+        let m: Method = format!("newmark:beta={beta},gamma=0.5").parse().unwrap();
+        limits(&m, &LimitOptions::default()).omega_stable
+    };
+    for beta in [0.24, 0.2499, 0.249999] {
+        let exact = 1.0 / (0.25f64 - beta).sqrt();
+        let Limit::Finite(w) = omega(beta) else {
+            panic!("β = {beta}: unbounded")
+        };
+        assert!(
+            (w - exact).abs() < 1e-6 * exact,
+            "β = {beta}: {w}, exact {exact}"
+        );
+    }
+    assert_eq!(omega(0.25), Limit::Unbounded);
+}

@@ -353,12 +353,18 @@ fn tolerance_artefacts_become_zero_and_real_limits_stay() {
     assert!((value(l) - 1.234).abs() < 1e-11);
     // Nothing fails up to max.
     assert_eq!(limit_of(|_, _| true, &opts), Limit::Unbounded);
+    // Past --max 100 only decades are probed: a failure from 150 on is found
+    // at the probe 1000 and searched out; an unstable band between two
+    // probes (150 to 160) is not seen.
+    let beyond = limit_of(|w, _| w < 150.0, &opts);
+    assert!((value(beyond) - 150.0).abs() < 1e-9, "{beyond:?}");
     assert_eq!(
-        limit_of(|w, _| w < 150.0, &opts),
+        limit_of(|w, _| !(150.0..160.0).contains(&w), &opts),
         Limit::Unbounded,
-        "beyond --max 100"
+        "a band between probes"
     );
-    // A limit below max is found, above it is unbounded.
+    // RK4's 2√2 lies past a scan to 1 and is found from the probe at 10.
     let small = LimitOptions { max: 1.0, ..opts };
-    assert_eq!(limits(&m("rk4"), &small).omega_stable, Limit::Unbounded);
+    let w = value(limits(&m("rk4"), &small).omega_stable);
+    assert!((w - 8f64.sqrt()).abs() < 1e-9, "{w}");
 }
