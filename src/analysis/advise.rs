@@ -47,7 +47,7 @@ pub struct Verdict {
     pub solve: Solve,
     /// How far the step may grow and stay stable on this oscillator: the
     /// method is stable at every `(s·Ω, s·δ)` with `s` up to this
-    /// ([`super::ray_limit`]); `Δt_max = step_limit·Δt`.
+    /// (the limit along the ray δ/Ω = D/√K); `Δt_max = step_limit·Δt`.
     pub step_limit: Limit,
 }
 

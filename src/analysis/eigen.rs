@@ -366,7 +366,7 @@ pub fn deflated_eigenvalues(g: &Amplification) -> Vec<Complex64> {
 /// carry the sum of their errors. Each coefficient's bound grows with the
 /// power of the entries it is made of, not with `s^m` for all: at Ω = 0 and
 /// a large δ an explicit method's entries are huge, and a bound of `s^m`
-/// would swallow a root of 4·10¹⁰ (RK4 at δ = 1000) and call it stable. A
+/// would swallow the growing root itself and call the point stable. A
 /// root that is 0 in exact arithmetic (a redundant carried acceleration)
 /// computes as ±ε/gap; this bound says so.
 pub fn deflated_roots(g: &Amplification) -> Vec<(Complex64, f64)> {

@@ -18,8 +18,8 @@
 //! an artefact moves by a power of the ratio (√10 at least for `ρ − 1 = O(Ω²)`).
 //! When it moves by more than [`ARTEFACT_SHIFT`] the limit is reported as 0:
 //! unstable for every Δt > 0. The cap keeps a real boundary still when the
-//! tolerance itself is large: with `--tolerance 1e-4` a loose tolerance of
-//! 0.1 moved RK4's Ω limit by more than 1 % and called it an artefact.
+//! tolerance itself is large: uncapped, `--tolerance 1e-4` would search again
+//! with 0.1, far enough to move RK4's real Ω limit past [`ARTEFACT_SHIFT`].
 
 use serde::{Serialize, Serializer};
 

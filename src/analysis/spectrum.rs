@@ -158,8 +158,8 @@ pub fn classify(g: &Amplification, omega: f64, tol: f64) -> Class {
 /// real roots has both ≥ 0 exactly when `q₁ ≤ 0 ≤ q₀`. Roots are no use here:
 /// at the edge of monotone decay a method that carries a redundant
 /// acceleration has a double root at 0, where a round-off of ε in `q₀` moves
-/// the roots by √ε and a root-by-root test errs by 10⁻⁷ in δ (HHT-α with
-/// α = 0 came out monotone to δ = 2.0000003; exactly: 2).
+/// the roots by √ε, and a root-by-root test would err by √ε in δ (HHT-α with
+/// α = 0 decays monotonically exactly up to δ = 2).
 fn quadratic_roots_non_negative([q0, q1]: [f64; 2], [e0, e1]: [f64; 2], tol: f64) -> bool {
     let discriminant = q1 * q1 - 4.0 * q0;
     let slack = 2.0 * q1.abs() * e1 + 4.0 * e0 + 4.0 * f64::EPSILON * (q1 * q1 + 4.0 * q0.abs());
