@@ -87,7 +87,7 @@ pub const DECISION3_ROUND_OFF: f64 = 128.0 * f64::EPSILON;
 ///   coefficients alternate in sign (every root `≥ −tol`).
 ///
 /// Each quantity is trusted only beyond its round-off bound,
-/// [`DECISION3_ROUND_OFF`] times the size of the terms it is made of
+/// `DECISION3_ROUND_OFF` times the size of the terms it is made of
 /// (`(1 + max|g_ij|)^k` for a polynomial of degree `k` in the entries).
 /// Closer to a boundary — near Ω = 0, where two roots approach 1 and `q(1)`
 /// is as small as its round-off; at multiple roots, where `D` is; a complex
@@ -284,7 +284,7 @@ impl Neg for Bounded {
 ///   `Δ > 0` with `P > 0` or `D₀ > 0` two; then, the roots being real,
 ///   Descartes' rule on `p(μ − tol)`: its coefficients alternate in sign.
 ///
-/// Each quantity is trusted only beyond [`DECISION4_ROUND_OFF`] times its
+/// Each quantity is trusted only beyond `DECISION4_ROUND_OFF` times its
 /// size (the same expression on absolute values, computed alongside: tighter
 /// than [`Decision3`]'s powers of `1 + max|g_ij|`, which for degree 16 would
 /// leave half the plane undecided). `Δ` is also not trusted within

@@ -442,8 +442,8 @@ pub(crate) const OMEGA_INFINITY: f64 = SCALED_MAX;
 pub const SCALED_MAX: f64 = 1e8;
 
 /// `ρ∞ = lim ρ(G(Ω, 0))` as Ω → ∞ (unresolved stiff modes, Δt ≫ T): ρ of
-/// `G(`[`OMEGA_INFINITY`]`, 0)` with coalescing eigenvalues merged into their
-/// mean (see [`super::merge_clusters`]), since the roots of the α family meet at
+/// `G(OMEGA_INFINITY, 0)` with coalescing eigenvalues merged into their
+/// mean (see `merge_clusters`), since the roots of the α family meet at
 /// `−ρ∞` and split by `ε^{1/3}` under round-off. Meaningful for methods stable
 /// at every Ω; for others it is the (large) ρ at 1e8. NaN when the step fails.
 ///

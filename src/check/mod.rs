@@ -300,7 +300,7 @@ pub fn run(spec: &Spec) -> Vec<Outcome> {
 }
 
 /// The largest `|det G(Ω, 0) − 1|` over [`AREA_SAMPLES`] Ω in `[1e-3, max]`
-/// (for a larger state, of its map on the observed `(x, v)`, [`one_step_map`]),
+/// (for a larger state, of its map on the observed `(x, v)`, `one_step_map`),
 /// relative to the round-off scale `max(1, |g₀₀g₁₁| + |g₀₁g₁₀|)` of the determinant.
 pub fn area_defect<M: Integrator + ?Sized>(method: &M, max: f64) -> f64 {
     let (lo, hi) = (1e-3_f64, max.max(1e-3));

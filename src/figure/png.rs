@@ -2,7 +2,7 @@
 //! rasterises it with tiny-skia, tiny-skia's encoder writes the PNG. Text is
 //! drawn in the shipped typeface ([`super::font`]) only.
 //!
-//! The figure writer ([`super::svg`]) places text on its baseline with
+//! The figure writer (`svg`) places text on its baseline with
 //! `text-anchor` (start, middle, end) and rotates axis titles by a
 //! `transform`; usvg implements both as browsers do, so the PNG puts every
 //! text where the SVG does.

@@ -112,7 +112,7 @@ pub fn area_ratios_at<M: Integrator + ?Sized>(
     Ok(ratios(&polygons, snapshots, det))
 }
 
-/// [`area_ratios_at`] in the default setting: [`DT`], up to [`T_END`].
+/// [`area_ratios_at`] in the default setting: `DT`, up to `T_END`.
 pub fn area_ratios<M: Integrator + ?Sized>(method: &M) -> Vec<(usize, f64, f64)> {
     area_ratios_at(method, DT, &snapshots(steps_to(T_END, DT)))
         .expect("a step on x'' = −x at Δt = 0.25 cannot fail")

@@ -478,7 +478,7 @@ const INDEX_HEADING: &str = "# steplab report";
 
 /// Checks before any work that `out` can take a report: not an existing
 /// file; a new or empty folder, or one that holds a report already (its
-/// index's first line is [`INDEX_HEADING`]), so that a report never mixes
+/// index's first line is `INDEX_HEADING`), so that a report never mixes
 /// its files into a folder of other things; and a folder beside which the
 /// staging folder can be made.
 pub fn check_target(out: &Path) -> io::Result<()> {

@@ -351,7 +351,7 @@ impl BuiltinSweep<'_> {
         method.visit(Points(self))
     }
 
-    /// Every point in blocks of rows, as [`sweep_blocks`]; stops at the first
+    /// Every point in blocks of rows, as `sweep_blocks`; stops at the first
     /// error `sink` returns, and returns it.
     pub fn blocks<E>(
         &self,
