@@ -18,8 +18,8 @@
 //! an artefact moves by a power of the ratio (√10 at least for `ρ − 1 = O(Ω²)`).
 //! When it moves by more than [`ARTEFACT_SHIFT`] the limit is reported as 0:
 //! unstable for every Δt > 0. The cap keeps a real boundary still when the
-//! tolerance itself is large: uncapped, `--tolerance 1e-4` would search again
-//! with 0.1, far enough to move RK4's real Ω limit past [`ARTEFACT_SHIFT`].
+//! tolerance itself is large: uncapped, a large tolerance times the factor is
+//! loose enough to move a real limit past [`ARTEFACT_SHIFT`].
 
 use serde::{Serialize, Serializer};
 
@@ -203,8 +203,8 @@ fn boundary(holds: &impl Fn(f64, f64) -> bool, tol: f64, options: &LimitOptions)
     }
     // No failure up to `max`. A failure beyond it is still probed for, a
     // decade at a time up to SCALED_MAX, and searched out where one is
-    // found: a Newmark member with β just below 1/4 is stable to Ω = 100.0
-    // and unstable from there (ρ∞ > 1), and "unbounded" would be wrong.
+    // found: a Newmark member with β just below 1/4 is stable up to a large
+    // Ω and unstable beyond (ρ∞ > 1), and "unbounded" would be wrong.
     let mut probe = max;
     while probe < super::SCALED_MAX {
         probe = (probe * 10.0).min(super::SCALED_MAX);
