@@ -76,6 +76,12 @@ pub enum Command {
     /// history in the timed region), with the fastest and slowest beside it.
     WorkPrecision(WorkPrecisionArgs),
     /// Observed order of each method on a scene (least squares on log error against log Δt).
+    ///
+    /// Five runs, Δt halving. A run whose largest error is below round-off
+    /// (1e-11, or steps × 2.2e-16 where that is larger) is left out of the
+    /// fit; with fewer than three runs left the order is "exact" (every
+    /// error below 1e-11) or "round-off", and a run that diverged leaves
+    /// no order at all.
     Converge(StudyArgs),
     /// The main job: every figure as SVG and an index README.md with captions and
     /// the limits tables, written atomically into --out (default reports/).

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use crate::method::Method;
 use crate::plot::{Peers, StudyOptions, WorkStudy, convergence_plot};
-use crate::scene::{CostKind, ErrorKind, PeerSet, WorkPoint, parse_peers};
+use crate::scene::{CostKind, ErrorKind, PeerSet, ROUND_OFF, WorkPoint, parse_peers};
 
 use super::simulate::studied_scene;
 use super::{Failure, all_if_empty};
@@ -138,12 +138,15 @@ pub fn converge(a: StudyArgs, out: &mut impl Write) -> Result<(), Failure> {
     let mut terminal = Table::rows(["method", "order"]);
     for r in &results {
         let name = Cell::text(r.method.clone());
-        // No order where the method is exact on the scene (every error
-        // round-off) or where a run diverged.
+        // No order where a run diverged, where the method is exact on the
+        // scene (every error below ROUND_OFF), or where too few runs are
+        // above round-off to fit one.
         let none = if r.diverged > 0 {
             format!("diverged ({} of {} runs)", r.diverged, r.points.len())
-        } else {
+        } else if r.points.iter().all(|p| p.1 < ROUND_OFF) {
             "exact".into()
+        } else {
+            format!("round-off ({} of {} runs)", r.round_off, r.points.len())
         };
         let order = r
             .order

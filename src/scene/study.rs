@@ -39,14 +39,19 @@ pub fn log_slope(points: &[(f64, f64)]) -> f64 {
 pub struct Convergence {
     /// Method spec name.
     pub method: String,
-    /// Least-squares slope of log(largest position error over the run) against log Δt;
-    /// `None` when the method is exact here (every error at round-off) or
-    /// when a run diverged (a slope through a diverged run measures nothing).
+    /// Least-squares slope of log(largest position error over the run)
+    /// against log Δt, over the runs whose error is above round-off; `None`
+    /// when fewer than [`MIN_FITTED`] runs are (the method is exact here to
+    /// round-off, or this ladder of steps cannot see its order) or when a
+    /// run diverged (a slope through a diverged run measures nothing).
     pub order: Option<f64>,
     /// How many of the runs diverged (a state no longer finite, the energy
     /// past 10⁶ × its start, or an error as large as the motion itself) or
     /// failed a step.
     pub diverged: usize,
+    /// How many runs' errors are at round-off ([`round_off_floor`]) and
+    /// left out of the fit.
+    pub round_off: usize,
     /// `(Δt, largest position error)` behind it. The largest error, not the
     /// final one: at special times (a whole period) phase errors cancel to
     /// second order and would inflate the order.
@@ -60,6 +65,18 @@ const LOST: f64 = 1.0;
 /// Errors below this (relative to the motion's size, about 1 in every scene) are round-off.
 pub const ROUND_OFF: f64 = 1e-11;
 
+/// The fewest runs above round-off an order is fitted through: two points
+/// always lie on a line, three can show that they do not.
+pub const MIN_FITTED: usize = 3;
+
+/// The error below which a run of `steps` steps measures round-off rather
+/// than the method: [`ROUND_OFF`], or `steps · ε` where that is larger
+/// (each step rounds the state by up to ε of its size, and nothing bounds
+/// how those roundings add up but their sum).
+pub fn round_off_floor(steps: usize) -> f64 {
+    ROUND_OFF.max(steps as f64 * f64::EPSILON)
+}
+
 /// The observed order of `method` on `scene` over `t_end`, from the step sizes `dts`.
 pub fn convergence<S: Scene, M: Integrator>(
     scene: &S,
@@ -68,22 +85,27 @@ pub fn convergence<S: Scene, M: Integrator>(
     dts: &[f64],
 ) -> Convergence {
     let mut diverged = 0;
+    let mut above_round_off = Vec::new();
     let points: Vec<(f64, f64)> = dts
         .iter()
         .map(|&dt| {
-            let r = run(scene, method, dt, steps_to(t_end, dt));
+            let steps = steps_to(t_end, dt);
+            let r = run(scene, method, dt, steps);
             let error = r.max_position_error.unwrap_or(f64::NAN);
             if r.diverged || r.step_error.is_some() || error.is_nan() || error >= LOST {
                 diverged += 1;
+            } else if error >= round_off_floor(steps) {
+                above_round_off.push((dt, error));
             }
             (dt, error)
         })
         .collect();
-    let exact = points.iter().all(|p| p.1 < ROUND_OFF);
+    let fitted = diverged == 0 && above_round_off.len() >= MIN_FITTED;
     Convergence {
         method: method.info().name,
-        order: (!exact && diverged == 0).then(|| log_slope(&points)),
+        order: fitted.then(|| log_slope(&above_round_off)),
         diverged,
+        round_off: points.len() - diverged - above_round_off.len(),
         points,
     }
 }

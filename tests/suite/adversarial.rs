@@ -147,6 +147,40 @@ fn counts_and_bounds_say_the_range_they_check() {
     );
 }
 
+/// A damped oscillator with D = 10⁴ (δ = 0.1 at the largest step): RK4's
+/// error per step is about δ⁵/120 ≈ 10⁻⁷ of a fast mode that dies within a
+/// few steps, so every run of 6·10⁵ to 10⁷ steps ends at the round-off of
+/// that many steps (≥ 6·10⁵ × 2.2·10⁻¹⁶ ≈ 1.4·10⁻¹⁰), and errors there do
+/// not fall with Δt: no order can be read off them. With D = 0.5 the same
+/// ladder measures fourth order.
+#[test]
+fn no_order_is_fitted_through_errors_at_round_off() {
+    let order = |d: &str| {
+        let o = steplab(&[
+            "converge", "--scene", "damped", "--d", d, "-m", "rk4", "--format", "json",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        v[0].clone()
+    };
+    let stiff = order("1e4");
+    assert!(stiff["order"].is_null(), "{stiff}");
+    assert_eq!(stiff["diverged"], 0, "{stiff}");
+    assert!(stiff["round_off"].as_u64().unwrap() >= 3, "{stiff}");
+    let text = steplab(&["converge", "--scene", "damped", "--d", "1e4", "-m", "rk4"]);
+    assert!(
+        String::from_utf8_lossy(&text.stdout).contains("round-off"),
+        "{}",
+        String::from_utf8_lossy(&text.stdout)
+    );
+    let mild = order("0.5");
+    assert_eq!(mild["round_off"], 0, "{mild}");
+    assert!(
+        (mild["order"].as_f64().unwrap() - 4.0).abs() < 0.1,
+        "{mild}"
+    );
+}
+
 #[test]
 fn no_order_is_fitted_through_runs_that_lost_the_motion() {
     // e = 0.999999: the orbit's pericentre passage at these steps throws
