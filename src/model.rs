@@ -220,7 +220,7 @@ impl Vector for DVector {
 }
 
 /// Why a step could not be taken.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum StepError {
     /// The implicit system `I − cx·∂a/∂x − cv·∂a/∂v` is singular at this step.
     Singular,
@@ -251,6 +251,25 @@ impl fmt::Display for StepError {
                 "the force model gives no Jacobian matrices, which a fully implicit tableau needs"
             ),
             StepError::Overflow => write!(f, "the step overflows (a state entry is not finite)"),
+        }
+    }
+}
+
+impl StepError {
+    /// A short name for tables and CSV: `singular`, `no-convergence`,
+    /// `no-jacobian` or `overflow`.
+    ///
+    /// ```
+    /// use steplab::model::StepError;
+    ///
+    /// assert_eq!(StepError::Singular.kind(), "singular");
+    /// ```
+    pub fn kind(&self) -> &'static str {
+        match self {
+            StepError::Singular => "singular",
+            StepError::NoConvergence { .. } => "no-convergence",
+            StepError::NoJacobian => "no-jacobian",
+            StepError::Overflow => "overflow",
         }
     }
 }

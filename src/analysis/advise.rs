@@ -6,9 +6,9 @@ use rayon::prelude::*;
 
 use super::exact::{exact_oscillates, one_step_map, step_error};
 use super::limits::{Limit, LimitOptions, ray_limit};
-use super::spectrum::{Class, spectrum};
+use super::spectrum::{Class, serialize_outcome, spectrum};
 use crate::method::{Integrator, Method, Solve, State};
-use crate::model::{Counted, LinearForce};
+use crate::model::{Counted, LinearForce, StepError};
 
 /// One method judged at one point.
 ///
@@ -25,8 +25,10 @@ use crate::model::{Counted, LinearForce};
 pub struct Verdict {
     /// Method spec name.
     pub method: String,
-    /// What the numerical motion does there.
-    pub class: Class,
+    /// What the numerical motion does there; the step's error where it
+    /// fails there (a singular stage system, overflow): no class.
+    #[serde(flatten, serialize_with = "serialize_outcome")]
+    pub class: Result<Class, StepError>,
     /// `ρ ≤ 1 + tol`.
     pub stable: bool,
     /// Every eigenvalue real in `[0, 1]`.
@@ -74,7 +76,9 @@ pub struct Advice {
     pub verdicts: Vec<Verdict>,
 }
 
-/// Force evaluations and linear solves of one steady-state step (after one warm-up step).
+/// Force evaluations and linear solves of one steady-state step (after one
+/// warm-up step); where the step fails at `(Ω, δ)`, those of a step at
+/// `(0, 0)` (on a linear force a step's cost is its structure's).
 ///
 /// ```
 /// use steplab::analysis::cost_per_step;
@@ -84,16 +88,19 @@ pub struct Advice {
 /// assert_eq!(cost_per_step(&rk4, 0.5, 0.1), (4, 0));
 /// ```
 pub fn cost_per_step<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64) -> (u64, u64) {
+    measured_cost(method, omega, delta)
+        .or_else(|| measured_cost(method, 0.0, 0.0))
+        .unwrap_or((0, 0))
+}
+
+/// [`cost_per_step`] at `(Ω, δ)`; `None` where a step fails.
+fn measured_cost<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64) -> Option<(u64, u64)> {
     let force = LinearForce::spring(omega * omega, delta);
     let mut state: State<f64> = method.start(&force, 1.0, 0.0, 0.0, 1.0);
-    if method.step(&force, &mut state, 1.0).is_err() {
-        return (0, 0);
-    }
+    method.step(&force, &mut state, 1.0).ok()?;
     let counted = Counted::new(&force);
-    if method.step(&counted, &mut state, 1.0).is_err() {
-        return (0, 0);
-    }
-    (counted.evaluations(), counted.solves())
+    method.step(&counted, &mut state, 1.0).ok()?;
+    Some((counted.evaluations(), counted.solves()))
 }
 
 /// Judges `methods` at `(Ω, δ)` with tolerance `tol`.
@@ -122,7 +129,7 @@ pub fn advise(methods: &[Method], omega: f64, delta: f64, tol: f64) -> Advice {
             let (force_evaluations, linear_solves) = cost_per_step(m, omega, delta);
             let base = Verdict {
                 method: m.name(),
-                class: Class::Unstable,
+                class: Err(StepError::Singular),
                 stable: false,
                 monotone: false,
                 qualitatively_right: false,
@@ -134,12 +141,18 @@ pub fn advise(methods: &[Method], omega: f64, delta: f64, tol: f64) -> Advice {
                 solve: m.info().solve,
                 step_limit: ray_limit(m, omega, delta, &options),
             };
-            let Ok(s) = spectrum(m, omega, delta) else {
-                return base;
+            let s = match spectrum(m, omega, delta) {
+                Ok(s) => s,
+                Err(e) => {
+                    return Verdict {
+                        class: Err(e),
+                        ..base
+                    };
+                }
             };
             let class = s.class(tol);
             Verdict {
-                class,
+                class: Ok(class),
                 stable: class != Class::Unstable,
                 monotone: class == Class::StableMonotone,
                 qualitatively_right: class != Class::Unstable

@@ -39,6 +39,13 @@ pub struct Amplification {
     entries: [[f64; MAX_STATE]; MAX_STATE],
 }
 
+impl Amplification {
+    /// Every entry is finite (the step did not overflow).
+    pub(crate) fn is_finite(&self) -> bool {
+        self.entries.iter().flatten().all(|e| e.is_finite())
+    }
+}
+
 impl Index<usize> for Amplification {
     type Output = [f64];
     /// Row `i` (of length [`Amplification::size`]).
@@ -170,7 +177,7 @@ pub fn amplification_matrix<M: Integrator + ?Sized>(
             g.entries[i][j] = *state.slot(row.slot);
         }
     }
-    if g.entries.iter().flatten().all(|e| e.is_finite()) {
+    if g.is_finite() {
         Ok(g)
     } else {
         Err(StepError::Overflow)

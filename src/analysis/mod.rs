@@ -54,4 +54,4 @@ pub(crate) use exact::one_step_map;
 pub(crate) use limits::{delta_monotone, delta_stable, omega_stable};
 #[cfg(feature = "plot")]
 pub(crate) use region::{is_first_order, stability_modulus};
-pub(crate) use spectrum::{deciding_spectral_radius, spectral_radius_at};
+pub(crate) use spectrum::{deciding_spectral_radius, outcome_text, spectral_radius_at};

@@ -60,6 +60,33 @@ pub enum Class {
     StableMonotone,
 }
 
+/// Serialises a point's class or its failed step as two keys: `status`
+/// (`"ok"` or [`StepError::kind`]) and `class` (`null` where the step
+/// failed). For `#[serde(flatten, serialize_with = …)]`.
+pub(crate) fn serialize_outcome<S: serde::Serializer>(
+    class: &Result<Class, StepError>,
+    serializer: S,
+) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeStruct;
+    let mut outcome = serializer.serialize_struct("Outcome", 2)?;
+    outcome.serialize_field("status", outcome_status(class))?;
+    outcome.serialize_field("class", &class.as_ref().ok())?;
+    outcome.end()
+}
+
+/// `"ok"`, or why the step failed ([`StepError::kind`]).
+pub(crate) fn outcome_status(class: &Result<Class, StepError>) -> &'static str {
+    class.as_ref().map_or_else(StepError::kind, |_| "ok")
+}
+
+/// The class's name, or `failed (why)` where the step failed: for tables.
+pub(crate) fn outcome_text(class: &Result<Class, StepError>) -> String {
+    match class {
+        Ok(c) => c.name().to_string(),
+        Err(e) => format!("failed ({})", e.kind()),
+    }
+}
+
 impl Class {
     /// Kebab-case name, as in CSV and JSON.
     pub fn name(&self) -> &'static str {

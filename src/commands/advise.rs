@@ -2,7 +2,7 @@
 
 use std::io::Write;
 
-use crate::analysis::{Advice, Limit, SCALED_MAX, advise};
+use crate::analysis::{Advice, Limit, SCALED_MAX, advise, outcome_text};
 use serde::Serialize;
 
 use super::{Failure, all_if_empty};
@@ -38,11 +38,11 @@ impl Tabular for Advised {
             t.push(vec![
                 Cell::Count(i as u64 + 1),
                 Cell::text(&v.method),
-                Cell::text(v.class.name()),
+                Cell::Text(outcome_text(&v.class)),
                 Cell::Flag(v.qualitatively_right),
                 Cell::opt(v.period_error),
                 Cell::opt(v.damping_ratio),
-                Cell::Number(v.step_error),
+                Cell::opt(v.step_error.is_finite().then_some(v.step_error)),
                 Cell::Limit(match v.step_limit {
                     Limit::Finite(s) => Limit::Finite(s * self.dt),
                     unbounded => unbounded,

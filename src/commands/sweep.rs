@@ -2,7 +2,7 @@
 
 use std::io::Write;
 
-use crate::analysis::{self, BuiltinSweep, Grid, Interval, SweepPoint};
+use crate::analysis::{self, BuiltinSweep, Class, Grid, Interval, SweepPoint};
 use serde::Serialize;
 
 use super::{Failure, progress_bar};
@@ -24,6 +24,7 @@ impl Tabular for Summary {
             "unstable",
             "stable_oscillating",
             "stable_monotone",
+            "failed",
         ]);
         for (name, c) in &self.methods {
             t.push(vec![
@@ -32,6 +33,7 @@ impl Tabular for Summary {
                 Cell::Count(c.unstable),
                 Cell::Count(c.stable_oscillating),
                 Cell::Count(c.stable_monotone),
+                Cell::Count(c.failed),
             ]);
         }
         t
@@ -81,6 +83,7 @@ fn write_csv(
         "method",
         "omega",
         "delta",
+        "status",
         "class",
         "spectral_radius",
         "det",
@@ -93,7 +96,8 @@ fn write_csv(
                     name.as_str(),
                     &exact(p.omega),
                     &exact(p.delta),
-                    p.class.name(),
+                    p.status(),
+                    p.class.as_ref().map_or("", Class::name),
                     &exact(p.spectral_radius),
                     &exact(p.det),
                 ])?;

@@ -99,10 +99,10 @@ impl Map {
             classes: points
                 .iter()
                 .map(|p| match p.class {
-                    _ if p.spectral_radius.is_nan() => FAILED,
-                    Class::Unstable => UNSTABLE,
-                    Class::StableOscillating => OSCILLATING,
-                    Class::StableMonotone => MONOTONE,
+                    Err(_) => FAILED,
+                    Ok(Class::Unstable) => UNSTABLE,
+                    Ok(Class::StableOscillating) => OSCILLATING,
+                    Ok(Class::StableMonotone) => MONOTONE,
                 })
                 .collect(),
             rho: points.iter().map(|p| p.spectral_radius).collect(),

@@ -379,3 +379,82 @@ fn a_limit_past_the_scan_is_found_not_called_unbounded() {
     }
     assert_eq!(omega(0.25), Limit::Unbounded);
 }
+
+/// One implicit stage a = [[−1]], b = [1] (c = −1): on y' = λy its stage is
+/// k = λ(y − Δt·k), singular where 1 + Δt·λ = 0, which at Ω = 0 (the root
+/// λ = −D besides the rigid one) is δ = 1 exactly. That point has no class:
+/// `sweep` gives its status, counts it as failed and gives ρ and det none;
+/// `advise` says why. Either side (δ = 0 and δ = 2, where
+/// R(−δ) = (1 − 2δ)/(1 − δ) is 1 and 3) keeps its class.
+#[test]
+fn a_singular_stage_system_is_a_failed_point_not_a_class() {
+    let file = crate::support::temp_file(
+        "singular-stage.toml",
+        "name = \"singular-stage\"\nc = [-1.0]\na = [[-1.0]]\nb = [1.0]\norder = 1\n",
+    );
+    let method = format!("rk:{}", file.display());
+    let sweep = |format: &str| {
+        let o = steplab(&[
+            "sweep", "-m", &method, "--omega", "0:0", "--delta", "0:2", "-r", "3", "--format",
+            format,
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    let csv = sweep("csv");
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some("method,omega,delta,status,class,spectral_radius,det")
+    );
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 9);
+    for row in &rows[..3] {
+        assert_eq!(*row, "singular-stage,0,0,ok,stable-monotone,1,1");
+    }
+    for row in &rows[3..6] {
+        assert_eq!(*row, "singular-stage,0,1,singular,,NaN,NaN");
+    }
+    for row in &rows[6..] {
+        assert_eq!(*row, "singular-stage,0,2,ok,unstable,3,3");
+    }
+    let v: serde_json::Value = serde_json::from_str(&sweep("json")).unwrap();
+    let counts = &v[0]["counts"];
+    assert_eq!(
+        (
+            &counts["unstable"],
+            &counts["stable_monotone"],
+            &counts["failed"]
+        ),
+        (&3.into(), &3.into(), &3.into())
+    );
+    let failed = &v[0]["points"][3];
+    assert_eq!(failed["status"], "singular");
+    assert!(failed["class"].is_null() && failed["spectral_radius"].is_null());
+    assert_eq!(v[0]["points"][0]["status"], "ok");
+    let summary = sweep("summary");
+    assert!(
+        summary.lines().next().unwrap().ends_with("failed"),
+        "{summary}"
+    );
+
+    let o = steplab(&[
+        "advise", "--k", "0", "--d", "1", "--dt", "1", "-m", &method, "--format", "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let verdict = &v["verdicts"][0];
+    assert_eq!(verdict["status"], "singular", "{verdict}");
+    assert!(verdict["class"].is_null(), "{verdict}");
+    // One stage: one evaluation and one solve per step, wherever measured.
+    assert_eq!(
+        (&verdict["force_evaluations"], &verdict["linear_solves"]),
+        (&1.into(), &1.into())
+    );
+    let o = steplab(&[
+        "advise", "--k", "0", "--d", "2", "--dt", "1", "-m", &method, "--format", "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["verdicts"][0]["status"], "ok");
+    assert_eq!(v["verdicts"][0]["class"], "unstable");
+}

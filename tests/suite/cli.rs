@@ -366,7 +366,7 @@ fn sweep_classifies_the_plane() {
     ]);
     let csv = stdout(&o);
     let lines: Vec<&str> = csv.lines().collect();
-    assert_eq!(lines[0], "method,omega,delta,class,spectral_radius,det");
+    assert_eq!(lines[0], "method,omega,delta,status,class,spectral_radius,det");
     assert_eq!(lines.len(), 1 + 49);
     let class_at = |delta: &str| {
         lines
@@ -374,7 +374,7 @@ fn sweep_classifies_the_plane() {
             .find(|l| l.split(',').nth(2) == Some(delta))
             .unwrap()
             .split(',')
-            .nth(3)
+            .nth(4)
             .unwrap()
             .to_string()
     };
@@ -930,7 +930,8 @@ fn csv_sweeps_stream_in_order_and_do_not_depend_on_the_thread_count() {
             assert_eq!(&row[0], *spec);
             assert_eq!(row[1].parse::<f64>().unwrap(), p.omega);
             assert_eq!(row[2].parse::<f64>().unwrap(), p.delta);
-            assert_eq!(&row[3], p.class.name());
+            assert_eq!(&row[3], p.status());
+            assert_eq!(&row[4], p.class.unwrap().name());
         }
     }
 }

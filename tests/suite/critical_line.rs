@@ -107,7 +107,7 @@ fn eig_and_sweep_agree_on_the_critical_line() {
             let p = points[i * n + i]; // row δ_i, column Ω_i: δ = 2Ω exactly
             assert_eq!(p.delta, 2.0 * p.omega);
             let s = spectrum(&m, p.omega, p.delta).unwrap();
-            assert_eq!(p.class, s.class, "{spec} at Ω = {}", p.omega);
+            assert_eq!(p.class, Ok(s.class), "{spec} at Ω = {}", p.omega);
             assert_eq!(p.class, classify_point(&m, p.omega, p.delta, 1e-12).class);
         }
     }
@@ -173,7 +173,7 @@ fn kernels_agree_with_eig(grid: &Grid, every_class: bool) {
                 (grid.omega.point(i, n), grid.delta.point(j, n))
             );
             let class = spectrum(&m, p.omega, p.delta).unwrap().class;
-            assert_eq!(p.class, class, "{spec} at Ω = {}, δ = {}", p.omega, p.delta);
+            assert_eq!(p.class, Ok(class), "{spec} at Ω = {}, δ = {}", p.omega, p.delta);
             counts[class as usize] += 1;
         }
         let c = sweep.counts(&m);

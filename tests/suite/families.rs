@@ -367,7 +367,7 @@ fn assert_stability_function(
         let mut counts = [0u64; 3];
         for p in sweep(method, &grid, 1e-12) {
             let class = spectrum(method, p.omega, d).unwrap().class;
-            assert_eq!(p.class, class, "{name} at Ω = {}, δ = {d}", p.omega);
+            assert_eq!(p.class, Ok(class), "{name} at Ω = {}, δ = {d}", p.omega);
             counts[class as usize] += 1;
         }
         let c = sweep_counts(method, &grid, 1e-12);

@@ -281,16 +281,16 @@ fn sweep_csv_quotes_a_spec_with_commas() {
     let mut lines = text.lines();
     assert_eq!(
         lines.next(),
-        Some("method,omega,delta,class,spectral_radius,det")
+        Some("method,omega,delta,status,class,spectral_radius,det")
     );
     for line in lines {
         assert!(
             line.starts_with("\"newmark:beta=0.3,gamma=0.6\","),
             "{line}"
         );
-        // Six fields once the quoted one is taken as one.
-        assert_eq!(line.rsplitn(6, ',').count(), 6, "{line}");
-        assert_eq!(line.split(',').count(), 7, "{line}");
+        // Seven fields once the quoted one is taken as one.
+        assert_eq!(line.rsplitn(7, ',').count(), 7, "{line}");
+        assert_eq!(line.split(',').count(), 8, "{line}");
     }
 }
 

@@ -323,6 +323,8 @@ struct LaneCounts<'a, M: ?Sized, const S: usize, const L: usize> {
     row: &'a CountRow<'a, M, S>,
     unstable: [f64; L],
     monotone: [f64; L],
+    /// Failed steps, found point by point only.
+    failed: u64,
 }
 
 impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
@@ -397,20 +399,23 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
             method, delta, tol, ..
         } = *self.row;
         for (l, &omega) in omega.iter().enumerate() {
-            let (unstable, monotone) = indicators(class_at(method, omega, delta, tol));
+            let (unstable, monotone, failed) = indicators(class_at(method, omega, delta, tol));
             self.unstable[l] += unstable;
             self.monotone[l] += monotone;
+            self.failed += failed;
         }
     }
 }
 
-/// `(1, 0)` for unstable, `(0, 1)` for monotone, `(0, 0)` for oscillating.
+/// `(1, 0, 0)` for unstable, `(0, 1, 0)` for monotone, `(0, 0, 0)` for
+/// oscillating, `(0, 0, 1)` for a failed step.
 #[inline]
-fn indicators(class: Class) -> (f64, f64) {
+fn indicators(class: Result<Class, StepError>) -> (f64, f64, u64) {
     match class {
-        Class::Unstable => (1.0, 0.0),
-        Class::StableMonotone => (0.0, 1.0),
-        Class::StableOscillating => (0.0, 0.0),
+        Ok(Class::Unstable) => (1.0, 0.0, 0),
+        Ok(Class::StableMonotone) => (0.0, 1.0, 0),
+        Ok(Class::StableOscillating) => (0.0, 0.0, 0),
+        Err(_) => (0.0, 0.0, 1),
     }
 }
 
@@ -421,12 +426,14 @@ impl<M: Integrator + ?Sized, const S: usize> CountRow<'_, M, S> {
             row: self,
             unstable: [0.0; L],
             monotone: [0.0; L],
+            failed: 0,
         };
         let columns = (self.omegas, self.columns);
         for_each_chunk::<M, _, S, L>(self.method, columns, self.delta, &mut counts);
         LaneTotals {
             unstable: counts.unstable.iter().map(|c| *c as u64).sum(),
             monotone: counts.monotone.iter().map(|c| *c as u64).sum(),
+            failed: counts.failed,
             padding: (self.columns.div_ceil(L) * L - self.columns) as u64,
         }
     }
@@ -436,6 +443,7 @@ impl<M: Integrator + ?Sized, const S: usize> CountRow<'_, M, S> {
 struct LaneTotals {
     unstable: u64,
     monotone: u64,
+    failed: u64,
     /// Lanes past the end of the row, each a copy of its last column.
     padding: u64,
 }
@@ -480,17 +488,19 @@ pub(super) fn count_row<M: Integrator + ?Sized>(
         3 => lanes::<M, 3>(method, row, delta, tol),
         _ => lanes::<M, MAX_STATE>(method, row, delta, tol),
     };
-    let (last_unstable, last_monotone) = if totals.padding > 0 {
+    let (last_unstable, last_monotone, last_failed) = if totals.padding > 0 {
         indicators(class_at(method, omegas[columns - 1], delta, tol))
     } else {
-        (0.0, 0.0)
+        (0.0, 0.0, 0)
     };
     let unstable = totals.unstable - totals.padding * last_unstable as u64;
     let monotone = totals.monotone - totals.padding * last_monotone as u64;
+    let failed = totals.failed - totals.padding * last_failed;
     ClassCounts {
         unstable,
-        stable_oscillating: columns as u64 - unstable - monotone,
+        stable_oscillating: columns as u64 - unstable - monotone - failed,
         stable_monotone: monotone,
+        failed,
     }
 }
 
@@ -516,7 +526,13 @@ impl<M: Integrator + ?Sized, const S: usize, const L: usize> ChunkVisitor<S, L>
         let (delta, tol) = (self.delta, self.tol);
         let end = (start + L).min(self.row.len());
         for (l, p) in self.row[start..end].iter_mut().enumerate() {
-            *p = point_of(&lane_matrix(g, l), omega[l], delta, tol);
+            let g = lane_matrix(g, l);
+            *p = if g.is_finite() {
+                point_of(&g, omega[l], delta, tol)
+            } else {
+                // Overflowed: the scalar path gives the step's error.
+                classify_point(self.method, omega[l], delta, tol)
+            };
         }
         true
     }

@@ -11,8 +11,11 @@ use serde::Serialize;
 mod lanes;
 
 use super::linearise::{Amplification, amplification_matrix};
-use super::spectrum::{Class, classify, deciding_spectral_radius};
+use super::spectrum::{
+    Class, classify, deciding_spectral_radius, outcome_status, serialize_outcome,
+};
 use crate::method::{Integrator, Method, MethodVisitor};
+use crate::model::StepError;
 use lanes::{column_omegas, count_row};
 
 /// A closed interval `[lo, hi]` of Ω or δ.
@@ -82,21 +85,34 @@ pub struct Grid {
 /// };
 /// let fe: Method = "forward-euler".parse().unwrap();
 /// let p = sweep(&fe, &grid, 1e-12)[0];
-/// assert_eq!((p.class, p.det), (Class::Unstable, 2.0));
+/// assert_eq!((p.class, p.det), (Ok(Class::Unstable), 2.0));
 /// assert!((p.spectral_radius - 2f64.sqrt()).abs() < 1e-15);
 /// ```
+///
+/// As JSON, `status` is `"ok"` or why the step failed ([`StepError::kind`])
+/// and `class` is `null` where it failed.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct SweepPoint {
     /// Ω.
     pub omega: f64,
     /// δ.
     pub delta: f64,
-    /// Unstable, stable-oscillating or stable-monotone.
-    pub class: Class,
+    /// Unstable, stable-oscillating or stable-monotone; the step's error
+    /// where it failed (a singular stage system, overflow): such a point
+    /// has no class.
+    #[serde(flatten, serialize_with = "serialize_outcome")]
+    pub class: Result<Class, StepError>,
     /// ρ(G), NaN when the step failed.
     pub spectral_radius: f64,
     /// det G (on the method's whole state), NaN when the step failed.
     pub det: f64,
+}
+
+impl SweepPoint {
+    /// `"ok"`, or why the step failed ([`StepError::kind`]).
+    pub fn status(&self) -> &'static str {
+        outcome_status(&self.class)
+    }
 }
 
 /// Points per class.
@@ -124,6 +140,9 @@ pub struct ClassCounts {
     pub stable_oscillating: u64,
     /// Stable points with monotone decay.
     pub stable_monotone: u64,
+    /// Points where the step failed (a singular stage system, overflow):
+    /// no class.
+    pub failed: u64,
 }
 
 impl ClassCounts {
@@ -132,12 +151,13 @@ impl ClassCounts {
             unstable: self.unstable + other.unstable,
             stable_oscillating: self.stable_oscillating + other.stable_oscillating,
             stable_monotone: self.stable_monotone + other.stable_monotone,
+            failed: self.failed + other.failed,
         }
     }
 }
 
 /// Classifies one point ([`classify`], as `eig` does); a failed step
-/// is unstable with NaN ρ and det.
+/// gives its error and NaN ρ and det.
 #[inline]
 pub fn classify_point<M: Integrator + ?Sized>(
     method: &M,
@@ -147,23 +167,25 @@ pub fn classify_point<M: Integrator + ?Sized>(
 ) -> SweepPoint {
     match amplification_matrix(method, omega, delta) {
         Ok(g) => point_of(&g, omega, delta, tol),
-        Err(_) => SweepPoint {
+        Err(e) => SweepPoint {
             omega,
             delta,
-            class: Class::Unstable,
+            class: Err(e),
             spectral_radius: f64::NAN,
             det: f64::NAN,
         },
     }
 }
 
-/// The class alone at one point ([`classify`]: no ρ); a failed step is unstable.
+/// The class alone at one point ([`classify`]: no ρ), or the step's error.
 #[inline]
-fn class_at<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64, tol: f64) -> Class {
-    match amplification_matrix(method, omega, delta) {
-        Ok(g) => classify(&g, omega, tol),
-        Err(_) => Class::Unstable,
-    }
+fn class_at<M: Integrator + ?Sized>(
+    method: &M,
+    omega: f64,
+    delta: f64,
+    tol: f64,
+) -> Result<Class, StepError> {
+    amplification_matrix(method, omega, delta).map(|g| classify(&g, omega, tol))
 }
 
 /// Classifies one amplification matrix ([`classify`]) and gives its ρ.
@@ -172,7 +194,7 @@ fn point_of(g: &Amplification, omega: f64, delta: f64, tol: f64) -> SweepPoint {
     SweepPoint {
         omega,
         delta,
-        class: classify(g, omega, tol),
+        class: Ok(classify(g, omega, tol)),
         spectral_radius: deciding_spectral_radius(g, omega),
         det: g.det(),
     }
@@ -181,7 +203,7 @@ fn point_of(g: &Amplification, omega: f64, delta: f64, tol: f64) -> SweepPoint {
 const BLANK: SweepPoint = SweepPoint {
     omega: 0.0,
     delta: 0.0,
-    class: Class::Unstable,
+    class: Ok(Class::Unstable),
     spectral_radius: 0.0,
     det: 0.0,
 };
@@ -202,7 +224,7 @@ const BLANK: SweepPoint = SweepPoint {
 /// };
 /// let lf: Method = "leapfrog".parse().unwrap();
 /// let points = sweep(&lf, &grid, 1e-12);
-/// let row0: Vec<Class> = points[..4].iter().map(|p| p.class).collect();
+/// let row0: Vec<Class> = points[..4].iter().map(|p| p.class.unwrap()).collect();
 /// assert_eq!(row0[..2], [Class::StableOscillating; 2]);
 /// assert_eq!(row0[2..], [Class::Unstable; 2]);
 /// ```
