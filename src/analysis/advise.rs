@@ -6,7 +6,7 @@ use rayon::prelude::*;
 
 use super::exact::{exact_oscillates, one_step_map, step_error};
 use super::limits::{Limit, LimitOptions, ray_limit};
-use super::spectrum::{Class, serialize_outcome, spectrum};
+use super::spectrum::{Class, Spectrum, serialize_outcome, spectrum};
 use crate::method::{Integrator, Method, Solve, State};
 use crate::model::{Counted, LinearForce, StepError};
 
@@ -33,7 +33,10 @@ pub struct Verdict {
     pub stable: bool,
     /// Every eigenvalue real in `[0, 1]`.
     pub monotone: bool,
-    /// The numerical motion oscillates exactly when the exact one does.
+    /// Stable, and moving as the exact motion does: where that oscillates,
+    /// the principal pair oscillates (a negative spurious root alone does
+    /// not count); where it decays without oscillating, every root is real
+    /// and non-negative.
     pub qualitatively_right: bool,
     /// Relative period error (see [`super::Spectrum::period_error`]).
     pub period_error: Option<f64>,
@@ -103,6 +106,16 @@ fn measured_cost<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64) -> 
     Some((counted.evaluations(), counted.solves()))
 }
 
+/// The principal pair oscillates: it is not two real non-negative roots.
+/// A spurious root (a carried acceleration's, a previous step's) that is
+/// negative makes the class oscillating but is no oscillation of the motion
+/// itself: the principal pair is what follows the exact motion.
+fn principal_oscillates(s: &Spectrum) -> bool {
+    !s.eigenvalues[..2]
+        .iter()
+        .all(|l| l.im == 0.0 && l.re >= 0.0)
+}
+
 /// Judges `methods` at `(Ω, δ)` with tolerance `tol`.
 ///
 /// At Ω = 3 (past every explicit limit here) the A-stable trapezoidal rule
@@ -156,7 +169,11 @@ pub fn advise(methods: &[Method], omega: f64, delta: f64, tol: f64) -> Advice {
                 stable: class != Class::Unstable,
                 monotone: class == Class::StableMonotone,
                 qualitatively_right: class != Class::Unstable
-                    && (class == Class::StableOscillating) == oscillates,
+                    && if oscillates {
+                        class == Class::StableOscillating && principal_oscillates(&s)
+                    } else {
+                        class == Class::StableMonotone
+                    },
                 period_error: s.period_error,
                 damping_ratio: s.damping_ratio,
                 step_error: one_step_map(m, omega, delta)

@@ -48,7 +48,7 @@ pub use spectrum::{deciding_eigenvalues, exact_eigenvalues, principal_pair, velo
 pub use sweep::classify_point;
 
 // For the rest of the crate (plot kinds, scenes, check).
-pub(crate) use eigen::spectral_radius;
+pub(crate) use eigen::{DOUBLE_ROOT_RELATIVE, spectral_radius};
 pub(crate) use exact::one_step_map;
 #[cfg(feature = "plot")]
 pub(crate) use limits::{delta_monotone, delta_stable, omega_stable};

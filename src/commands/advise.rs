@@ -2,7 +2,7 @@
 
 use std::io::Write;
 
-use crate::analysis::{Advice, Limit, SCALED_MAX, advise, outcome_text};
+use crate::analysis::{Advice, DOUBLE_ROOT_RELATIVE, Limit, SCALED_MAX, advise, outcome_text};
 use serde::Serialize;
 
 use super::{Failure, all_if_empty};
@@ -77,11 +77,29 @@ impl Tabular for Advised {
                 num(best.step_error),
                 best.force_evaluations
             )
+        } else if advice.exact_oscillates && turn_per_step(advice) < DOUBLE_ROOT_RELATIVE.sqrt() {
+            // A pair 1 ± iθ has discriminant −θ²: below the round-off of
+            // its terms it is a double real root, for every method alike.
+            format!(
+                "no method shows the oscillation: one step turns the exact motion by {} rad, below √(64ε) ≈ 1.2e-7, where a pair of roots is a double real root in double precision; a larger --dt resolves it",
+                num(turn_per_step(advice))
+            )
         } else {
             "no method is stable and behaves like the exact motion at this Δt: reduce --dt (or see `steplab limits`)".into()
         });
         t
     }
+}
+
+/// The exact motion's turn per step, `√(Ω² − δ²/4)` (its damped frequency
+/// times Δt), written as `Ω·√(1 − (δ/2Ω)²)` so that a tiny Ω does not underflow.
+fn turn_per_step(advice: &Advice) -> f64 {
+    let (omega, delta) = (advice.omega, advice.delta);
+    if omega == 0.0 {
+        return 0.0;
+    }
+    let ratio = 0.5 * delta / omega;
+    omega * (1.0 - ratio * ratio).max(0.0).sqrt()
 }
 
 pub fn run(a: AdviseArgs, out: &mut impl Write) -> Result<(), Failure> {

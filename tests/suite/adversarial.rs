@@ -458,3 +458,42 @@ fn a_singular_stage_system_is_a_failed_point_not_a_class() {
     assert_eq!(v["verdicts"][0]["status"], "ok");
     assert_eq!(v["verdicts"][0]["class"], "unstable");
 }
+
+/// Generalized-α (ρ∞ = 0.8) carries an acceleration whose root is
+/// −ρ∞/(1 + ρ∞) ≈ −0.44 at Ω → 0: negative, so the class is oscillating
+/// whatever the principal pair does. At Δt = 1e-300 on K = 1 that pair is
+/// the double root 1 (a turn of 1e-300 rad is no pair in double
+/// precision), so its motion does not oscillate like the exact one; at
+/// Δt = 0.1 the pair is complex and it does.
+#[test]
+fn like_the_exact_motion_is_judged_on_the_principal_pair() {
+    let verdict = |dt: &str| {
+        let o = steplab(&[
+            "advise",
+            "--k",
+            "1",
+            "--dt",
+            dt,
+            "-m",
+            "generalized-alpha:rho=0.8",
+            "--format",
+            "json",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        v["verdicts"][0].clone()
+    };
+    let tiny = verdict("1e-300");
+    assert_eq!(tiny["class"], "stable-oscillating", "{tiny}");
+    assert_eq!(tiny["qualitatively_right"], false, "{tiny}");
+    let usual = verdict("0.1");
+    assert_eq!(usual["qualitatively_right"], true, "{usual}");
+    // The table says why no method is right, and that a smaller Δt is no cure.
+    let o = steplab(&["advise", "--k", "1", "--dt", "1e-300"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    let last = text.lines().last().unwrap();
+    assert!(
+        last.starts_with("no method shows the oscillation") && last.contains("a larger --dt"),
+        "{last}"
+    );
+}

@@ -366,7 +366,10 @@ fn sweep_classifies_the_plane() {
     ]);
     let csv = stdout(&o);
     let lines: Vec<&str> = csv.lines().collect();
-    assert_eq!(lines[0], "method,omega,delta,status,class,spectral_radius,det");
+    assert_eq!(
+        lines[0],
+        "method,omega,delta,status,class,spectral_radius,det"
+    );
     assert_eq!(lines.len(), 1 + 49);
     let class_at = |delta: &str| {
         lines

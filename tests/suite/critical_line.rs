@@ -173,7 +173,13 @@ fn kernels_agree_with_eig(grid: &Grid, every_class: bool) {
                 (grid.omega.point(i, n), grid.delta.point(j, n))
             );
             let class = spectrum(&m, p.omega, p.delta).unwrap().class;
-            assert_eq!(p.class, Ok(class), "{spec} at Ω = {}, δ = {}", p.omega, p.delta);
+            assert_eq!(
+                p.class,
+                Ok(class),
+                "{spec} at Ω = {}, δ = {}",
+                p.omega,
+                p.delta
+            );
             counts[class as usize] += 1;
         }
         let c = sweep.counts(&m);
