@@ -28,6 +28,7 @@ mod paths_and_families;
 mod pendulum;
 mod png;
 mod properties;
+mod random;
 mod readme;
 mod report;
 mod scenes;
