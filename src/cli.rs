@@ -140,6 +140,8 @@ pub struct ToleranceArg {
     /// eigenvalues count as real when |Im λ| ≤ TOL. A 2×2 discriminant within
     /// 64ε of the size of its terms ((τ/2)² + ((a−d)/2)² + |bc|) is a double real
     /// root: a perturbation ε moves a double root by √ε, which TOL cannot absorb.
+    /// A limit that exists only by TOL (forward Euler's Ω limit) is 0; a
+    /// larger TOL never gives a smaller limit.
     #[arg(long, value_name = "TOL", default_value_t = DEFAULT_TOLERANCE, value_parser = positive_finite, allow_negative_numbers = true)]
     pub tolerance: f64,
 }

@@ -17,9 +17,16 @@
 //! boundary stays put (it moves by about the loose tolerance over its slope),
 //! an artefact moves by a power of the ratio (√10 at least for `ρ − 1 = O(Ω²)`).
 //! When it moves by more than [`ARTEFACT_SHIFT`] the limit is reported as 0:
-//! unstable for every Δt > 0. The cap keeps a real boundary still when the
-//! tolerance itself is large: uncapped, a large tolerance times the factor is
-//! loose enough to move a real limit past [`ARTEFACT_SHIFT`].
+//! unstable for every Δt > 0.
+//!
+//! That test needs a tolerance small beside the slopes of real boundaries:
+//! a boundary where `ρ` crosses 1 at a slope `s` moves by about
+//! `9·tol/s` when the tolerance grows tenfold, which is more than 1 % of
+//! dopri5's Ω limit at 10⁻⁶ and of the trapezoidal rule's δ_monotone at
+//! 6·10⁻⁴. So the test runs at the tolerance or at [`ARTEFACT_REFERENCE`],
+//! whichever is smaller: a limit that is an artefact there is 0 at every
+//! larger tolerance, and a real one is searched out at the tolerance asked
+//! for. A larger tolerance thus never gives a smaller limit.
 
 use serde::{Serialize, Serializer};
 
@@ -65,6 +72,9 @@ pub(crate) const BISECTION_RELATIVE: f64 = 1e-12;
 pub(crate) const ARTEFACT_TOLERANCE_FACTOR: f64 = 1e3;
 /// A limit that moves by more than this fraction with the tolerance is an artefact.
 pub(crate) const ARTEFACT_SHIFT: f64 = 0.01;
+/// The largest tolerance at which a limit is tested for being an artefact
+/// of it; a larger tolerance keeps this one's verdict (see the module docs).
+pub(crate) const ARTEFACT_REFERENCE: f64 = 1e-7;
 
 /// A limit: a value (0 when the method fails for every Δt > 0) or unbounded.
 ///
@@ -228,14 +238,24 @@ pub(crate) fn artefact_tolerance(tol: f64) -> f64 {
 
 /// The limit of `holds`, with tolerance artefacts reported as 0 (see the module docs).
 pub fn limit_of(holds: impl Fn(f64, f64) -> bool, options: &LimitOptions) -> Limit {
-    let strict = boundary(&holds, options.tolerance, options);
+    let reference = options.tolerance.min(ARTEFACT_REFERENCE);
+    let verdict = unless_artefact(&holds, reference, options);
+    if reference == options.tolerance || verdict == Limit::Finite(0.0) {
+        return verdict;
+    }
+    boundary(&holds, options.tolerance, options)
+}
+
+/// The limit of `holds` at `tol`, or 0 where it moves with the tolerance.
+fn unless_artefact(holds: &impl Fn(f64, f64) -> bool, tol: f64, options: &LimitOptions) -> Limit {
+    let strict = boundary(holds, tol, options);
     let Limit::Finite(value) = strict else {
         return strict;
     };
     if value == 0.0 {
         return strict;
     }
-    let loose = boundary(&holds, artefact_tolerance(options.tolerance), options);
+    let loose = boundary(holds, artefact_tolerance(tol), options);
     let moved = match loose {
         Limit::Finite(l) => (l - value).abs() > ARTEFACT_SHIFT * value,
         Limit::Unbounded => true,

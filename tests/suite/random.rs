@@ -8,7 +8,7 @@
 //!   decide through the one `classify`, and a sweep's lanes compute what the
 //!   scalar step computes, bit for bit: the sweep's class at a grid point is
 //!   the class `spectrum` gives at that `(Ω, δ)`, at any tolerance, with the
-//!   same ρ; a point whose step fails is unstable with NaN ρ. A limit `L` is
+//!   same ρ; a point whose step fails has its error for a class and NaN ρ. A limit `L` is
 //!   the largest value with its predicate true on all of `(0, L]` (to `max`
 //!   when unbounded): every point inside is stable (decays monotonically, for
 //!   `delta_monotone`) by `spectrum`, and a sweep inside finds nothing else.
@@ -230,7 +230,7 @@ fn holds(class: Class, monotone: bool) -> bool {
     }
 }
 
-/// The class `spectrum` gives at `s` on a limit's axis; a failed step is unstable.
+/// The class `spectrum` gives at `s` on a limit's axis; a failed step counts as unstable.
 fn class_on_axis(method: &Method, s: f64, on_omega: bool, tol: f64) -> Class {
     let (omega, delta) = if on_omega { (s, 0.0) } else { (0.0, s) };
     spectrum(method, omega, delta).map_or(Class::Unstable, |sp| sp.class(tol))
@@ -263,9 +263,9 @@ proptest! {
             prop_assert_eq!(p.delta, grid.delta.point(k / n, n));
             match spectrum(&method, p.omega, p.delta) {
                 Ok(s) => {
-                    prop_assert_eq!(p.class, s.class(tol), "at ({}, {})", p.omega, p.delta);
+                    prop_assert_eq!(p.class, Ok(s.class(tol)), "at ({}, {})", p.omega, p.delta);
                     if tol == DEFAULT_TOLERANCE {
-                        prop_assert_eq!(p.class, s.class);
+                        prop_assert_eq!(p.class, Ok(s.class));
                     }
                     // At Ω = 0 the sweep's ρ is the deflated one (the rigid-body 1 once).
                     if p.omega > 0.0 {
@@ -277,14 +277,15 @@ proptest! {
                     }
                 }
                 Err(e) => {
-                    prop_assert_eq!(p.class, Class::Unstable, "failed step ({}): {}", e, p.omega);
+                    prop_assert_eq!(p.class, Err(e), "failed step ({}): {}", e, p.omega);
                     prop_assert!(p.spectral_radius.is_nan());
                 }
             }
             match p.class {
-                Class::Unstable => tally.unstable += 1,
-                Class::StableOscillating => tally.stable_oscillating += 1,
-                Class::StableMonotone => tally.stable_monotone += 1,
+                Ok(Class::Unstable) => tally.unstable += 1,
+                Ok(Class::StableOscillating) => tally.stable_oscillating += 1,
+                Ok(Class::StableMonotone) => tally.stable_monotone += 1,
+                Err(_) => tally.failed += 1,
             }
         }
         prop_assert_eq!(sweeper.counts(&method), tally);
@@ -336,7 +337,6 @@ proptest! {
 
     /// A larger tolerance never gives a smaller limit.
     #[test]
-    #[ignore = "a real limit falls to 0 at large tolerances (the artefact test), issue 23"]
     fn a_limit_never_falls_as_the_tolerance_grows(
         method in method(),
         t1 in tolerance(),
@@ -354,13 +354,13 @@ proptest! {
     }
 }
 
-/// The smallest cases [`a_limit_never_falls_as_the_tolerance_grows`]
-/// finds: each limit is real (it stays within `tol/slope` of its value at
-/// 1e-12) at the smaller tolerance and reported as 0 at the larger one,
-/// where the search again with ten times the tolerance moves it by more
-/// than 1 %.
+/// Where [`a_limit_never_falls_as_the_tolerance_grows`] finds shallow
+/// crossings: a real boundary at which ρ − 1 or a root's sign changes
+/// slowly moves by more than 1 % when the tolerance grows tenfold, so a
+/// test for artefacts at a large tolerance would call it one. Each limit
+/// stays real and grows with the tolerance; the trapezoidal rule's root
+/// (1 − δ/2)/(1 + δ/2) ≥ −tol gives δ_monotone = 2(1 + tol)/(1 − tol) exactly.
 #[test]
-#[ignore = "a real limit falls to 0 at large tolerances (the artefact test), issue 23"]
 fn real_limits_stay_real_at_larger_tolerances() {
     let at = |m: &str, tolerance| {
         let m: Method = m.parse().unwrap();
@@ -380,7 +380,7 @@ fn real_limits_stay_real_at_larger_tolerances() {
     ] {
         let (a, b) = (at(m, small), at(m, large));
         for ((name, la, _, _), (_, lb, _, _)) in each_limit(&a).into_iter().zip(each_limit(&b)) {
-            if rank(lb) < rank(la) {
+            if rank(lb) < rank(la) || lb == Limit::Finite(0.0) && la != lb {
                 failures.push(format!(
                     "{m} {name}: {la:?} at tolerance {small:e}, {lb:?} at {large:e}"
                 ));
@@ -388,6 +388,14 @@ fn real_limits_stay_real_at_larger_tolerances() {
         }
     }
     assert!(failures.is_empty(), "{failures:#?}");
+    for tol in [1e-6, 6e-4, 1e-3] {
+        let exact = 2.0 * (1.0 + tol) / (1.0 - tol);
+        let found = at("trapezoidal", tol).delta_monotone.value().unwrap();
+        assert!(
+            (found - exact).abs() <= 1e-9 * exact,
+            "trapezoidal δ_monotone at {tol:e}: {found}, exact {exact}"
+        );
+    }
 }
 
 // ---------------------------------------------------------------------------
@@ -609,7 +617,7 @@ proptest! {
             "--tolerance", &format!("{tol:e}"),
         ].iter().map(|s| s.to_string()).collect();
         let (header, rows) = csv_table(&run(&args, "csv")?);
-        prop_assert_eq!(header, ["method", "omega", "delta", "class", "spectral_radius", "det"]);
+        prop_assert_eq!(header, ["method", "omega", "delta", "status", "class", "spectral_radius", "det"]);
         let json: serde_json::Value = json(&run(&args, "json")?);
         let summary = text_table(&run(&args, "summary")?);
 
@@ -623,26 +631,27 @@ proptest! {
         let points = json[0]["points"].as_array().unwrap();
         prop_assert_eq!(rows.len(), n * n);
         prop_assert_eq!(points.len(), n * n);
-        let mut tally = [0u64; 3];
+        let mut tally = [0u64; 4];
         for ((row, point), p) in rows.iter().zip(points).zip(&library) {
             prop_assert_eq!(&row[0], &m.name());
-            for (k, key) in ["omega", "delta", "class", "spectral_radius", "det"].iter().enumerate() {
+            for (k, key) in ["omega", "delta", "status", "class", "spectral_radius", "det"].iter().enumerate() {
                 prop_assert!(same(&row[k + 1], &point[key]), "{} in {:?}: {}", key, row, point[key]);
             }
-            let expected = [p.omega, p.delta, 0.0, p.spectral_radius, p.det];
-            for k in [0, 1, 3, 4] {
+            let expected = [p.omega, p.delta, 0.0, 0.0, p.spectral_radius, p.det];
+            for k in [0, 1, 4, 5] {
                 let x: f64 = row[k + 1].parse().unwrap();
                 prop_assert!(x.to_bits() == expected[k].to_bits() || x.is_nan() && expected[k].is_nan(),
                     "{:?} against the library's {:?}", row, p);
             }
-            prop_assert_eq!(&row[3], p.class.name());
-            tally[[Class::Unstable, Class::StableOscillating, Class::StableMonotone]
-                .iter().position(|c| c.name() == row[3]).unwrap()] += 1;
+            prop_assert_eq!(&row[3], p.status());
+            prop_assert_eq!(&row[4], p.class.as_ref().map_or("", Class::name));
+            tally[[Some(Class::Unstable), Some(Class::StableOscillating), Some(Class::StableMonotone), None]
+                .iter().position(|c| *c == p.class.ok()).unwrap()] += 1;
         }
         let counts = &json[0]["counts"];
-        let counted = ["unstable", "stable_oscillating", "stable_monotone"].map(|k| number(&counts[k]));
+        let counted = ["unstable", "stable_oscillating", "stable_monotone", "failed"].map(|k| number(&counts[k]));
         prop_assert_eq!(counted, tally.map(|t| Some(t as f64)));
-        prop_assert_eq!(&summary[0], &["method", "points", "unstable", "stable_oscillating", "stable_monotone"]);
+        prop_assert_eq!(&summary[0], &["method", "points", "unstable", "stable_oscillating", "stable_monotone", "failed"]);
         let expected_row: Vec<String> = [m.name(), (n * n).to_string()]
             .into_iter()
             .chain(tally.iter().map(u64::to_string))
