@@ -33,3 +33,22 @@ pub fn read_capped(path: &Path) -> io::Result<String> {
     String::from_utf8(bytes)
         .map_err(|_| io::Error::new(io::ErrorKind::InvalidData, "it is not UTF-8 text"))
 }
+
+/// A number for a message or an output, exactly: the shortest text that
+/// reads back to the same `f64`, in scientific notation below 1e-5 and from
+/// 1e16, where plain decimals would spell out zeros (1e308 is `1e308`, not
+/// 309 digits).
+///
+/// ```
+/// use steplab::input::exact;
+///
+/// assert_eq!((exact(0.1), exact(1e308), exact(2.5e-7)), ("0.1".into(), "1e308".into(), "2.5e-7".into()));
+/// ```
+pub fn exact(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && a.is_finite() && !(1e-5..1e16).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}

@@ -56,25 +56,55 @@ impl Eig2 {
     /// with `s = (τ/2)² + ((a − d)/2)² + |b·c|` (the size of the terms it is
     /// made of), is a double real root: on the critical line δ = 2Ω the pair
     /// is real, not complex with |Im λ| ≈ 1e-9 and an absurd damping ratio.
+    ///
+    /// Where those squares overflow (entries past about 1e154) the matrix is
+    /// scaled by a power of two first, which changes no digit.
     #[inline]
     pub fn new(m: &Mat2) -> Self {
+        let (e, scale_overflows) = Self::unscaled(m);
+        if scale_overflows { Self::scaled(m) } else { e }
+    }
+
+    /// The eigenvalues, and whether the size of the discriminant's terms
+    /// overflowed (a finite matrix whose double-root test is void).
+    #[inline]
+    fn unscaled(m: &Mat2) -> (Self, bool) {
         let [[a, b], [c, d]] = *m;
         let half_trace = 0.5 * (a + d);
         let half_diff = 0.5 * (a - d);
         let disc = half_diff * half_diff + b * c;
         let scale = half_trace * half_trace + half_diff * half_diff + (b * c).abs();
+        let scale_overflows = !scale.is_finite() && m.iter().flatten().all(|x| x.is_finite());
         let double = disc.abs() <= DOUBLE_ROOT_RELATIVE * scale;
         // Branch-free selects, so that lanes vectorise.
         let disc = if double { 0.0 } else { disc };
         let root = disc.abs().sqrt();
         let big = half_trace + root.copysign(half_trace);
         let small = if big != 0.0 { det2(m) / big } else { 0.0 };
-        Eig2 {
+        let e = Eig2 {
             half_trace,
             root,
             real: disc >= 0.0,
             big,
             small,
+        };
+        (e, scale_overflows)
+    }
+
+    /// [`Eig2::new`] of `m / 2^k`, `2^k` the power of two at `m`'s largest
+    /// entry, scaled back.
+    #[cold]
+    fn scaled(m: &Mat2) -> Self {
+        let largest = m.iter().flatten().fold(0.0_f64, |l, x| l.max(x.abs()));
+        // The exponent bits alone: the power of two at or below `largest`.
+        let power = f64::from_bits(largest.to_bits() & 0x7ff0_0000_0000_0000);
+        let (e, _) = Self::unscaled(&m.map(|row| row.map(|x| x / power)));
+        Eig2 {
+            half_trace: e.half_trace * power,
+            root: e.root * power,
+            real: e.real,
+            big: e.big * power,
+            small: e.small * power,
         }
     }
 

@@ -241,14 +241,4 @@ pub fn num(x: f64) -> String {
     }
 }
 
-/// A number exactly: the shortest representation that reads back to the
-/// same `f64`, in scientific notation below 1e-5 and from 1e16 (where plain
-/// decimals would spell out zeros).
-pub fn exact(x: f64) -> String {
-    let a = x.abs();
-    if a != 0.0 && a.is_finite() && !(1e-5..1e16).contains(&a) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
-    }
-}
+pub use crate::input::exact;

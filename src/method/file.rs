@@ -25,6 +25,7 @@
 //! `x'' = a(x)`), up to [`MAX_ORDER`]: a declared order must be it, and
 //! without the key it is what the method reports.
 
+use crate::input::exact;
 use toml::Value;
 
 use super::splitting::{self, Splitting};
@@ -202,9 +203,9 @@ fn stage_nodes(path: &str, table: &Table, a: &[Vec<f64>]) -> Result<Vec<f64>, Sp
             return Err(SpecError(format!(
                 "{path}: key 'c': c[{}] = {} but row {} of 'a' sums to {} (they must agree to {COEFFICIENT_PRECISION:e} of the row's size, |c| + Σ|a|)",
                 i + 1,
-                c[i],
+                exact(c[i]),
                 i + 1,
-                row.iter().sum::<f64>()
+                exact(row.iter().sum::<f64>())
             )));
         }
     }
@@ -233,7 +234,7 @@ fn check_embedded(
     if embedded == 0 {
         return Err(SpecError(format!(
             "{path}: key 'b_embedded': the weights sum to {}, not 1: the embedded solution would not be consistent",
-            e.iter().sum::<f64>()
+            exact(e.iter().sum::<f64>())
         )));
     }
     if conditions.estimate_order(e).is_none() {
@@ -296,7 +297,7 @@ pub fn parse_tableau(text: &str, path: &str) -> Result<Tableau, SpecError> {
     if satisfied == 0 {
         return Err(SpecError(format!(
             "{path}: key 'b': the weights sum to {}, not 1: the method would not be consistent",
-            b.iter().sum::<f64>()
+            exact(b.iter().sum::<f64>())
         )));
     }
     check_order(path, "order", declared, satisfied, "the tableau satisfies")?;

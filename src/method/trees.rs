@@ -612,9 +612,9 @@ impl ButcherTableau {
                 return Err(TableauError(format!(
                     "c[{}] = {} but row {} of a sums to {}",
                     i + 1,
-                    c[i],
+                    crate::input::exact(c[i]),
                     i + 1,
-                    flat[i * s..(i + 1) * s].iter().sum::<f64>()
+                    crate::input::exact(flat[i * s..(i + 1) * s].iter().sum::<f64>())
                 )));
             }
         }

@@ -497,3 +497,52 @@ fn like_the_exact_motion_is_judged_on_the_principal_pair() {
         "{last}"
     );
 }
+
+/// Two explicit stages with a₂₁ = a huge, b = (1/2, 1/2): at Ω = 1, δ = 0
+/// (Z = [[0, 1], [−1, 0]], Z² = −I) one step is I + Z + (a/2)·Z², so
+/// G = (1 − a/2)·I + Z with eigenvalues (1 − a/2) ± i. Past a ≈ 1e154 the
+/// squares in the 2×2 eigenvalue formula overflow; both eigenvalues still
+/// come out within round-off of 1 − a/2 (the ±i is below the last digit).
+#[test]
+fn eigenvalues_of_huge_matrices_stay_finite_and_right() {
+    for a in [1e200, 1e308] {
+        let file = crate::support::temp_file(
+            "huge-stage.toml",
+            &format!(
+                "name = \"huge\"\nc = [0.0, {a:e}]\na = [[0.0, 0.0], [{a:e}, 0.0]]\nb = [0.5, 0.5]\norder = 1\n"
+            ),
+        );
+        let method = format!("rk:{}", file.display());
+        let o = steplab(&["eig", "-m", &method, "--omega", "1", "--format", "json"]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let exact = 1.0 - a / 2.0;
+        for l in v["eigenvalues"].as_array().unwrap() {
+            let (re, im) = (l["re"].as_f64().unwrap(), l["im"].as_f64().unwrap());
+            assert!(
+                (re - exact).abs() <= 4e-16 * exact.abs() && im.abs() <= 1.0,
+                "a = {a:e}: {l}"
+            );
+        }
+        let rho = v["spectral_radius"].as_f64().unwrap();
+        assert!(
+            (rho + exact).abs() <= 4e-16 * exact.abs(),
+            "a = {a:e}: ρ = {rho}"
+        );
+        assert_eq!(v["class"], "unstable");
+    }
+}
+
+/// A number in a message reads as a number: 1e308 is `1e308`, not the 309
+/// digits of its plain decimal.
+#[test]
+fn huge_numbers_in_messages_are_short() {
+    let file = crate::support::temp_file(
+        "row-sum.toml",
+        "name = \"x\"\nc = [0.0, 1.0]\na = [[0.0, 0.0], [1e308, 0.0]]\nb = [0.5, 0.5]\n",
+    );
+    let o = steplab(&["eig", "-m", &format!("rk:{}", file.display())]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(e.contains("sums to 1e308 ") && e.len() < 400, "{e}");
+}
