@@ -662,6 +662,10 @@ pub struct StudiedSceneArgs {
 pub struct StudyArgs {
     #[command(flatten)]
     pub studied: StudiedSceneArgs,
+    /// The most steps one method's five runs may take together (stiff
+    /// scenes have small default steps: --d 1e8 means Δt = 1e-9).
+    #[arg(long, value_name = "N", default_value_t = crate::scene::MAX_STUDY_STEPS, value_parser = study_steps)]
+    pub max_steps: u64,
     /// Method spec (repeatable); all built-in methods when omitted.
     #[arg(long, short, value_name = "M", value_parser = parse_method)]
     pub method: Vec<Method>,
@@ -744,8 +748,12 @@ pub struct WorkArgs {
     pub cost: CostArg,
     /// Timed runs per point; the wall time is their median (`plot` times
     /// only for --cost seconds).
-    #[arg(long, value_name = "R", default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    #[arg(long, value_name = "R", default_value_t = 5, value_parser = repeat_count)]
     pub repeats: u32,
+    /// The most fixed steps one method's runs may take together (stiff
+    /// scenes have small default steps: --d 1e8 means Δt = 1e-9).
+    #[arg(long, value_name = "N", default_value_t = crate::scene::MAX_STUDY_STEPS, value_parser = study_steps)]
+    pub max_steps: u64,
     /// Overlay points measured by other solvers on the same scene (the CSV
     /// that benches/peer/orbit_peers.py writes; data/peers/orbit.csv is
     /// committed). They report final errors only: needs --error final.
@@ -920,6 +928,24 @@ fn positive_count(text: &str) -> Result<usize, String> {
     match text.trim().parse::<usize>() {
         Ok(n) if n >= 1 => Ok(n),
         _ => Err(format!("'{text}' is not a whole number ≥ 1 (e.g. 400)")),
+    }
+}
+
+/// Timed runs per point: 1 to 1000.
+fn repeat_count(text: &str) -> Result<u32, String> {
+    match text.trim().parse::<u32>() {
+        Ok(n) if (1..=1000).contains(&n) => Ok(n),
+        _ => Err(format!("'{text}' is not a whole number from 1 to 1000")),
+    }
+}
+
+/// A study's step cap: a whole number ≥ 1.
+fn study_steps(text: &str) -> Result<u64, String> {
+    match text.trim().parse::<u64>() {
+        Ok(n) if n >= 1 => Ok(n),
+        _ => Err(format!(
+            "'{text}' is not a whole number of steps ≥ 1 (e.g. 100000000)"
+        )),
     }
 }
 

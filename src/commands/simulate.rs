@@ -148,6 +148,7 @@ fn trajectory_header(dim: usize) -> Vec<String> {
 /// at least one, at most the `--steps` cap of 10⁸.
 fn steps_to(t_end: f64, dt: f64) -> Result<usize, Failure> {
     let n = (t_end / dt).round();
+    let (t_end, dt) = (exact(t_end), exact(dt));
     if n < 1.0 {
         return Err(Failure::input(format!(
             "--t-end {t_end} is shorter than half a step of --dt {dt}: give a longer --t-end or a smaller --dt"

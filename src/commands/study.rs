@@ -101,6 +101,7 @@ pub(crate) fn study_options(w: &WorkArgs) -> Result<StudyOptions, Failure> {
         error: error_kind(w.error),
         cost: cost_kind(w.cost),
         repeats: w.repeats as usize,
+        max_steps: w.max_steps,
         peers: match &w.peer {
             Some(path) => Some(Peers {
                 file: path.display().to_string(),
@@ -123,6 +124,8 @@ fn read_peer_file(path: &Path) -> Result<PeerSet, Failure> {
 
 pub fn converge(a: StudyArgs, out: &mut impl Write) -> Result<(), Failure> {
     let scene = studied_scene(&a.studied.scene, &a.studied.params)?;
+    crate::scene::check_study_steps(scene.study_time(), &scene.convergence_steps(), a.max_steps)
+        .map_err(Failure::input)?;
     let methods = all_if_empty(a.method);
     let results: Vec<crate::scene::Convergence> =
         methods.iter().map(|m| scene.convergence(m)).collect();

@@ -18,8 +18,8 @@ use super::{Kind, Plot, PlotError, Request, phrase};
 use crate::figure::{Axis, Dash, Figure, Ink, Layer, Legend, Marker, Panel, Shape, Stroke, Swatch};
 use crate::method::{Integrator, Method};
 use crate::scene::{
-    BuiltinScene, Convergence, CostKind, ErrorKind, Oscillator, PeerSet, ROUND_OFF, WorkPoint,
-    default_tolerances, log_slope,
+    BuiltinScene, Convergence, CostKind, ErrorKind, MAX_STUDY_STEPS, Oscillator, PeerSet,
+    ROUND_OFF, WorkPoint, check_study_steps, default_tolerances, log_slope,
 };
 
 /// `work-precision`.
@@ -54,6 +54,12 @@ pub(super) const CONVERGENCE: Kind = Kind {
     build: |r| {
         let scene = r.scene.clone().unwrap_or_else(default_scene);
         let methods = r.methods_or(Method::seed);
+        check_study_steps(
+            scene.study_time(),
+            &scene.convergence_steps(),
+            r.study.max_steps,
+        )
+        .map_err(PlotError)?;
         let results: Vec<Convergence> = methods.par_iter().map(|m| scene.convergence(m)).collect();
         Ok(convergence_plot(&scene, &methods, &results))
     },
@@ -92,6 +98,8 @@ pub struct StudyOptions {
     pub repeats: usize,
     /// Points measured elsewhere (`--peer FILE.csv`).
     pub peers: Option<Peers>,
+    /// The most fixed steps one method's runs take together (`--max-steps`).
+    pub max_steps: u64,
 }
 
 impl Default for StudyOptions {
@@ -102,6 +110,7 @@ impl Default for StudyOptions {
             atol_ratio: 1e-3,
             error: ErrorKind::Final,
             cost: CostKind::Evaluations,
+            max_steps: MAX_STUDY_STEPS,
             repeats: 5,
             peers: None,
         }
@@ -200,6 +209,9 @@ impl WorkStudy {
         }
         if let Some(p) = &self.options.peers {
             check_peers(&p.set, &self.scene, self.t_end, self.options.error)?;
+        }
+        if !self.fixed.is_empty() {
+            check_study_steps(self.t_end, &self.dts, self.options.max_steps).map_err(PlotError)?;
         }
         Ok(())
     }

@@ -34,9 +34,9 @@ pub use pendulum::{Pendulum, PendulumForce, Regime};
 pub use plane::Vec2;
 pub use projectile::{GravityDrag, Projectile};
 pub use study::{
-    Convergence, CostKind, ErrorKind, MIN_FITTED, ROUND_OFF, WorkPoint, convergence,
-    default_tolerances, halving, log_slope, round_off_floor, steps_to, work_precision,
-    work_precision_adaptive,
+    Convergence, CostKind, ErrorKind, MAX_STUDY_STEPS, MIN_FITTED, ROUND_OFF, WorkPoint,
+    check_study_steps, convergence, default_tolerances, halving, log_slope, round_off_floor,
+    steps_to, work_precision, work_precision_adaptive,
 };
 pub use trajectory::{
     MAX_EVERY, Sample, SampledError, Sampling, run_adaptive_sampled, run_sampled,

@@ -13,6 +13,34 @@ pub fn steps_to(t_end: f64, dt: f64) -> usize {
     (t_end / dt).round().max(1.0) as usize
 }
 
+/// The most fixed steps one method's runs of a study (`converge`,
+/// `work-precision`) take together unless `--max-steps` says otherwise: about
+/// a second of a cheap method, minutes of an implicit one.
+pub const MAX_STUDY_STEPS: u64 = 100_000_000;
+
+/// Refuses a study whose fixed-step runs over `t_end`, one per step in
+/// `dts`, take more than `max_steps` steps together (a stiff scene's
+/// default steps are small: `--d 1e8` means Δt = 1e-9).
+///
+/// ```
+/// use steplab::scene::check_study_steps;
+///
+/// assert!(check_study_steps(1.0, &[0.1, 0.05], 30).is_ok());
+/// assert!(check_study_steps(1.0, &[0.1, 0.05], 29).unwrap_err().contains("--max-steps"));
+/// ```
+pub fn check_study_steps(t_end: f64, dts: &[f64], max_steps: u64) -> Result<(), String> {
+    let steps: f64 = dts.iter().map(|&dt| (t_end / dt).round().max(1.0)).sum();
+    if steps <= max_steps as f64 {
+        return Ok(());
+    }
+    let smallest = dts.iter().copied().fold(f64::INFINITY, f64::min);
+    Err(format!(
+        "the study takes {steps:.3e} fixed steps per method (Δt down to {} over t = {}), above --max-steps {max_steps}: raise --max-steps, or shorten --t-end where there is one",
+        crate::input::exact(smallest),
+        crate::input::exact(t_end)
+    ))
+}
+
 /// `n` step sizes halving from `dt_max`.
 pub fn halving(dt_max: f64, n: usize) -> Vec<f64> {
     (0..n).map(|k| dt_max / 2f64.powi(k as i32)).collect()

@@ -546,3 +546,76 @@ fn huge_numbers_in_messages_are_short() {
     let e = stderr(&o);
     assert!(e.contains("sums to 1e308 ") && e.len() < 400, "{e}");
 }
+
+/// A study's work is capped and the message names the flag that raises
+/// it: `--d 1e8` makes the damped scene's steps 1e-9 and below, about
+/// 2·10¹¹ steps per method over its period.
+#[test]
+fn studies_of_stiff_scenes_stop_at_a_step_cap() {
+    for command in ["converge", "work-precision"] {
+        refused(
+            &[command, "--scene", "damped", "--d", "1e8", "-m", "rk4"],
+            "above --max-steps 100000000",
+        );
+    }
+    refused(
+        &[
+            "plot",
+            "convergence",
+            "--scene",
+            "damped",
+            "--d",
+            "1e8",
+            "-m",
+            "rk4",
+            "--out",
+            "-",
+        ],
+        "--max-steps",
+    );
+    // The cap counts the runs' steps: 1948 on the oscillator's five runs.
+    refused(
+        &[
+            "converge",
+            "--scene",
+            "oscillator",
+            "-m",
+            "rk4",
+            "--max-steps",
+            "1947",
+        ],
+        "1.948e3 fixed steps",
+    );
+    let o = steplab(&[
+        "converge",
+        "--scene",
+        "oscillator",
+        "-m",
+        "rk4",
+        "--max-steps",
+        "1948",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    refused(
+        &[
+            "work-precision",
+            "--scene",
+            "oscillator",
+            "--repeats",
+            "1e3",
+        ],
+        "not a whole number from 1 to 1000",
+    );
+    refused(
+        &[
+            "simulate",
+            "--scene",
+            "oscillator",
+            "-m",
+            "rk4",
+            "--t-end",
+            "1e-300",
+        ],
+        "--t-end 1e-300 is shorter than half a step of --dt 0.1",
+    );
+}
