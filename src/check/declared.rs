@@ -8,7 +8,7 @@ use std::f64::consts::TAU;
 use crate::method::{Integrator, State};
 use crate::scene::{Orbit, PendulumForce, log_slope, run};
 
-/// How far the order observed on the orbit may be from the declared one.
+/// How far below the declared order the order observed on the orbit may be.
 pub const NONLINEAR_ORDER_TOLERANCE: f64 = 0.2;
 
 /// The largest `|det J − 1|` of an area-preserving step, measured by

@@ -91,7 +91,9 @@ pub enum Expect {
     },
     /// The order observed on the oscillator from `(x, v) = (1, 1)`, ±[`ORDER_TOLERANCE`].
     Order(f64),
-    /// The order observed on a nonlinear problem (an orbit), ±[`NONLINEAR_ORDER_TOLERANCE`].
+    /// The order observed on a nonlinear problem (an orbit) is at least this,
+    /// less [`NONLINEAR_ORDER_TOLERANCE`]: a claim above the order a method
+    /// has fails; a higher observed order does not refute a lower claim.
     NonlinearOrder(f64),
     /// Whether the step's Jacobian on a nonlinear force preserves area
     /// (`|det J − 1| ≤` [`SYMPLECTIC_DEFECT`]): symplectic, for one degree of freedom.
@@ -274,7 +276,12 @@ pub fn check<M: Integrator>(
                     ORDER_TOLERANCE,
                 ),
                 Expect::NonlinearOrder(e) => {
-                    order(nonlinear_order(method), e, NONLINEAR_ORDER_TOLERANCE)
+                    // At least the declared order: a method of order p has
+                    // an error O(Δtᵖ), and a tiny leading constant (SRKN6b)
+                    // shows the next order down to round-off.
+                    let measured = nonlinear_order(method);
+                    let pass = measured.is_some_and(|m| m >= e - NONLINEAR_ORDER_TOLERANCE);
+                    (Measured::Value(measured), pass)
                 }
                 Expect::Symplectic(e) => {
                     let defect = symplectic_defect(method);

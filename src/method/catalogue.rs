@@ -347,6 +347,27 @@ pub const CATALOGUE: &[Entry] = &[
         "Yoshida 1990, Phys. Lett. A 150",
     ),
     single(
+        "yoshida6",
+        "splitting",
+        |_| Method::Splitting(Arc::new(Splitting::yoshida6())),
+        false,
+        "Yoshida 1990, Phys. Lett. A 150, Table 1 (solution A)",
+    ),
+    single(
+        "pefrl",
+        "splitting",
+        |_| Method::Splitting(Arc::new(Splitting::pefrl())),
+        false,
+        "Omelyan, Mryglod and Folk 2002, Comput. Phys. Commun. 146",
+    ),
+    single(
+        "blanes-moan-srkn6b",
+        "splitting",
+        |_| Method::Splitting(Arc::new(Splitting::blanes_moan_srkn6b())),
+        false,
+        "Blanes and Moan 2002, J. Comput. Appl. Math. 142, Table 3",
+    ),
+    single(
         "dopri5",
         "runge-kutta",
         |_| Method::Dopri5,

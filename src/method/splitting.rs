@@ -146,6 +146,85 @@ impl Splitting {
     }
 }
 
+/// The splitting of a composition of velocity-Verlet steps of `w_k·Δt`:
+/// each step kicks `w_k/2`, drifts `w_k`, kicks `w_k/2`, and the half kicks
+/// of neighbouring steps merge.
+fn verlet_composition(weights: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let drift = std::iter::once(0.0)
+        .chain(weights.iter().copied())
+        .collect();
+    let mut kick = vec![0.5 * weights[0]];
+    kick.extend(weights.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+    kick.push(0.5 * weights[weights.len() - 1]);
+    (drift, kick)
+}
+
+impl Splitting {
+    /// Yoshida's (1990) sixth-order composition, solution A of his Table 1:
+    /// seven velocity-Verlet steps of `w₃, w₂, w₁, w₀, w₁, w₂, w₃` with
+    /// `w₁ = −1.17767998417887`, `w₂ = 0.235573213359357`,
+    /// `w₃ = 0.784513610477560` (his digits) and `w₀ = 1 − 2(w₁ + w₂ + w₃)`.
+    pub fn yoshida6() -> Self {
+        let (w1, w2, w3) = (-1.17767998417887, 0.235573213359357, 0.784513610477560);
+        let w0 = 1.0 - 2.0 * (w1 + w2 + w3);
+        let (drift, kick) = verlet_composition(&[w3, w2, w1, w0, w1, w2, w3]);
+        Self::named(
+            "yoshida6",
+            "Yoshida's sixth-order composition of seven velocity-Verlet steps (solution A)",
+            6,
+            drift,
+            kick,
+        )
+    }
+
+    /// The position-extended Forest–Ruth-like method PEFRL of Omelyan,
+    /// Mryglod and Folk (2002, Comput. Phys. Commun. 146, eq. 20): drifts
+    /// `ξ, χ, 1 − 2(χ + ξ), χ, ξ` and kicks `(1 − 2λ)/2, λ, λ, (1 − 2λ)/2`
+    /// with `ξ = 0.1786178958448091`, `λ = −0.2123418310626054`,
+    /// `χ = −0.06626458266981849`: fourth order with an error constant
+    /// far below Forest–Ruth's, four evaluations.
+    // The paper's digits as published, one more than an f64 holds.
+    #[allow(clippy::excessive_precision)]
+    pub fn pefrl() -> Self {
+        let (xi, lambda, chi) = (
+            0.1786178958448091,
+            -0.2123418310626054,
+            -0.06626458266981849,
+        );
+        let outer_kick = 0.5 * (1.0 - 2.0 * lambda);
+        Self::named(
+            "pefrl",
+            "Omelyan–Mryglod–Folk position-extended Forest–Ruth-like, fourth order (four evaluations)",
+            4,
+            vec![xi, chi, 1.0 - 2.0 * (chi + xi), chi, xi],
+            vec![outer_kick, lambda, lambda, outer_kick, 0.0],
+        )
+    }
+
+    /// Blanes and Moan's (2002, J. Comput. Appl. Math. 142, Table 3)
+    /// SRKN₆ᵇ: kick `b₁`, drift `a₁`, kick `b₂`, drift `a₂`, kick `b₃`,
+    /// drift `a₃`, kick `b₄` and back, with `a₁ = 0.245298957184271`,
+    /// `a₂ = 0.604872665711080`, `a₃ = 1/2 − a₁ − a₂`,
+    /// `b₁ = 0.0829844064174052`, `b₂ = 0.396309801498368`,
+    /// `b₃ = −0.0390563049223486`, `b₄ = 1 − 2(b₁ + b₂ + b₃)`. The subscript
+    /// counts stages: it is fourth order (its Nyström trees say so), in six
+    /// evaluations (the last kick's force is the next step's first), with
+    /// an error constant far below the other fourth-order splittings'.
+    pub fn blanes_moan_srkn6b() -> Self {
+        let (a1, a2) = (0.245298957184271, 0.604872665711080);
+        let a3 = 0.5 - (a1 + a2);
+        let (b1, b2, b3) = (0.0829844064174052, 0.396309801498368, -0.0390563049223486);
+        let b4 = 1.0 - 2.0 * (b1 + b2 + b3);
+        Self::named(
+            "blanes-moan-srkn6b",
+            "Blanes–Moan SRKN6b, six-stage fourth-order symmetric splitting for x'' = a(x) (six evaluations)",
+            4,
+            vec![0.0, a1, a2, a3, a3, a2, a1],
+            vec![b1, b2, b3, b4, b3, b2, b1],
+        )
+    }
+}
+
 impl Integrator for Splitting {
     fn info(&self) -> MethodInfo {
         MethodInfo {

@@ -471,6 +471,9 @@ fn methods_lists_every_builtin_name() {
             "stormer-verlet",
             "forest-ruth",
             "yoshida4",
+            "yoshida6",
+            "pefrl",
+            "blanes-moan-srkn6b",
             "dopri5",
             "bs3",
         ]

@@ -138,10 +138,40 @@ fn nonlinear_orders_are_the_textbooks() {
         ("dopri5", 5.0),
         ("gauss-legendre-2", 4.0),
         ("forest-ruth", 4.0),
+        ("pefrl", 4.0),
+        ("yoshida6", 6.0),
         ("bdf2", 2.0),
     ] {
         let m: Method = spec.parse().unwrap();
         let observed = nonlinear_order(&m).unwrap_or(f64::NAN);
         assert!((observed - p).abs() < 0.2, "{spec}: {observed}");
     }
+}
+
+/// Blanes–Moan SRKN6b is fourth order (its Nyström trees), with a leading
+/// error constant so small that down to round-off the orbit shows the sixth
+/// order behind it: the declared 4 holds (a method of order p errs by
+/// O(Δtᵖ), and so by less), a declared 6 on RK4 does not.
+#[test]
+fn a_higher_observed_order_does_not_refute_a_lower_claim() {
+    let bm: Method = "blanes-moan-srkn6b".parse().unwrap();
+    let observed = nonlinear_order(&bm).unwrap();
+    assert!(observed > 4.5, "{observed}");
+    assert!(
+        check(
+            &bm,
+            &[Expect::NonlinearOrder(4.0)],
+            &CheckOptions::default()
+        )[0]
+        .pass
+    );
+    let rk4: Method = "rk4".parse().unwrap();
+    assert!(
+        !check(
+            &rk4,
+            &[Expect::NonlinearOrder(6.0)],
+            &CheckOptions::default()
+        )[0]
+        .pass
+    );
 }

@@ -476,6 +476,105 @@ fn fourth_order_compositions_have_their_matrix_products_limit() {
     );
 }
 
+/// One move of a splitting on `x'' = −Ω²x` (Δt = 1): a drift `x += a·v`
+/// or a kick `v −= b·Ω²·x`.
+enum Move {
+    Drift(f64),
+    Kick(f64),
+}
+
+/// `G` of a sequence of moves, the first applied first.
+fn moves_matrix(moves: &[Move], w: f64) -> Vec<Vec<f64>> {
+    moves
+        .iter()
+        .fold(vec![vec![1.0, 0.0], vec![0.0, 1.0]], |g, m| {
+            let step = match *m {
+                Move::Drift(a) => vec![vec![1.0, a], vec![0.0, 1.0]],
+                Move::Kick(b) => vec![vec![1.0, 0.0], vec![-b * w * w, 1.0]],
+            };
+            mat_mul(&step, &g)
+        })
+}
+
+/// The three higher-order splittings as their papers write them: Yoshida's
+/// (1990) seven leapfrogs of solution A, PEFRL's (Omelyan, Mryglod and
+/// Folk 2002, eq. 20) nine moves, Blanes and Moan's (2002, Table 3) SRKN6b
+/// of thirteen. The built-in step is that product, and its Ω limit is the
+/// first Ω where |tr G| = 2 (det G = 1: the pair leaves the unit circle).
+#[test]
+#[allow(clippy::excessive_precision)] // the papers' digits as published
+fn higher_order_splittings_are_their_papers_products() {
+    use Move::{Drift, Kick};
+    let (w1, w2, w3) = (-1.17767998417887, 0.235573213359357, 0.784513610477560);
+    let w0 = 1.0 - 2.0 * (w1 + w2 + w3);
+    let yoshida6: Vec<Move> = [w3, w2, w1, w0, w1, w2, w3]
+        .iter()
+        .flat_map(|&w| [Kick(w / 2.0), Drift(w), Kick(w / 2.0)])
+        .collect();
+    let (xi, lambda, chi) = (
+        0.1786178958448091,
+        -0.2123418310626054,
+        -0.06626458266981849,
+    );
+    let pefrl = vec![
+        Drift(xi),
+        Kick((1.0 - 2.0 * lambda) / 2.0),
+        Drift(chi),
+        Kick(lambda),
+        Drift(1.0 - 2.0 * (chi + xi)),
+        Kick(lambda),
+        Drift(chi),
+        Kick((1.0 - 2.0 * lambda) / 2.0),
+        Drift(xi),
+    ];
+    let (a1, a2) = (0.245298957184271, 0.604872665711080);
+    let a3 = 0.5 - (a1 + a2);
+    let (b1, b2, b3) = (0.0829844064174052, 0.396309801498368, -0.0390563049223486);
+    let b4 = 1.0 - 2.0 * (b1 + b2 + b3);
+    let srkn6b = vec![
+        Kick(b1),
+        Drift(a1),
+        Kick(b2),
+        Drift(a2),
+        Kick(b3),
+        Drift(a3),
+        Kick(b4),
+        Drift(a3),
+        Kick(b3),
+        Drift(a2),
+        Kick(b2),
+        Drift(a1),
+        Kick(b1),
+    ];
+    for (spec, moves) in [
+        ("yoshida6", yoshida6),
+        ("pefrl", pefrl),
+        ("blanes-moan-srkn6b", srkn6b),
+    ] {
+        for w in [0.3, 0.9, 2.0] {
+            let g = amplification_matrix(&m(spec), w, 0.0).unwrap().rows();
+            assert_close_matrix(spec, &g, &moves_matrix(&moves, w), 1e-13);
+        }
+        let half_trace = |w: f64| {
+            let g = moves_matrix(&moves, w);
+            (g[0][0] + g[1][1]).abs() / 2.0 - 1.0
+        };
+        let first = (1..)
+            .map(|k| k as f64 * 0.01)
+            .find(|&w| half_trace(w) > 0.0)
+            .unwrap();
+        let expected = root(half_trace, first - 0.01, first);
+        let found = limits(&m(spec), &LimitOptions::default())
+            .omega_stable
+            .value()
+            .unwrap();
+        assert!(
+            (found - expected).abs() < 1e-9 * expected,
+            "{spec}: {found} vs {expected}"
+        );
+    }
+}
+
 #[test]
 fn tableau_files_reproduce_the_built_in_methods() {
     for (file, builtin) in [
