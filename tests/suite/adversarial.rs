@@ -7,6 +7,13 @@ fn stderr(o: &std::process::Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// The JSON a successful run prints.
+fn json(args: &[&str]) -> serde_json::Value {
+    let o = steplab(args);
+    assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
 /// Refused with exit 2, on one line that contains `needle`.
 fn refused(args: &[&str], needle: &str) {
     let o = steplab(args);
@@ -57,7 +64,7 @@ fn a_span_is_whole_steps_between_one_and_the_cap() {
 
 #[test]
 fn a_state_that_is_no_longer_a_number_has_no_error_of_zero() {
-    let o = steplab(&[
+    let v = json(&[
         "simulate",
         "--scene",
         "oscillator",
@@ -70,8 +77,6 @@ fn a_state_that_is_no_longer_a_number_has_no_error_of_zero() {
         "--format",
         "json",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["diverged"], true);
     for key in ["max_position_error", "final_position_error"] {
         // NaN, written as null: never 0 for a state that overflowed.
@@ -156,11 +161,9 @@ fn counts_and_bounds_say_the_range_they_check() {
 #[test]
 fn no_order_is_fitted_through_errors_at_round_off() {
     let order = |d: &str| {
-        let o = steplab(&[
+        let v = json(&[
             "converge", "--scene", "damped", "--d", d, "-m", "rk4", "--format", "json",
         ]);
-        assert!(o.status.success(), "{}", stderr(&o));
-        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
         v[0].clone()
     };
     let stiff = order("1e4");
@@ -185,7 +188,7 @@ fn no_order_is_fitted_through_errors_at_round_off() {
 fn no_order_is_fitted_through_runs_that_lost_the_motion() {
     // e = 0.999999: the orbit's pericentre passage at these steps throws
     // every run off the ellipse (errors ≥ the orbit's size).
-    let o = steplab(&[
+    let v = json(&[
         "converge",
         "--scene",
         "orbit",
@@ -196,12 +199,10 @@ fn no_order_is_fitted_through_runs_that_lost_the_motion() {
         "--format",
         "json",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert!(v[0]["order"].is_null(), "{}", v[0]);
     assert_eq!(v[0]["diverged"], 5);
     // The other side: on the oscillator every run converges and RK4 is fourth order.
-    let o = steplab(&[
+    let v = json(&[
         "converge",
         "--scene",
         "oscillator",
@@ -210,7 +211,6 @@ fn no_order_is_fitted_through_runs_that_lost_the_motion() {
         "--format",
         "json",
     ]);
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v[0]["diverged"], 0);
     assert!(
         (v[0]["order"].as_f64().unwrap() - 4.0).abs() < 0.1,
@@ -438,11 +438,9 @@ fn a_singular_stage_system_is_a_failed_point_not_a_class() {
         "{summary}"
     );
 
-    let o = steplab(&[
+    let v = json(&[
         "advise", "--k", "0", "--d", "1", "--dt", "1", "-m", &method, "--format", "json",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let verdict = &v["verdicts"][0];
     assert_eq!(verdict["status"], "singular", "{verdict}");
     assert!(verdict["class"].is_null(), "{verdict}");
@@ -451,10 +449,9 @@ fn a_singular_stage_system_is_a_failed_point_not_a_class() {
         (&verdict["force_evaluations"], &verdict["linear_solves"]),
         (&1.into(), &1.into())
     );
-    let o = steplab(&[
+    let v = json(&[
         "advise", "--k", "0", "--d", "2", "--dt", "1", "-m", &method, "--format", "json",
     ]);
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["verdicts"][0]["status"], "ok");
     assert_eq!(v["verdicts"][0]["class"], "unstable");
 }
@@ -468,7 +465,7 @@ fn a_singular_stage_system_is_a_failed_point_not_a_class() {
 #[test]
 fn like_the_exact_motion_is_judged_on_the_principal_pair() {
     let verdict = |dt: &str| {
-        let o = steplab(&[
+        let v = json(&[
             "advise",
             "--k",
             "1",
@@ -479,8 +476,6 @@ fn like_the_exact_motion_is_judged_on_the_principal_pair() {
             "--format",
             "json",
         ]);
-        assert!(o.status.success(), "{}", stderr(&o));
-        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
         v["verdicts"][0].clone()
     };
     let tiny = verdict("1e-300");
@@ -513,9 +508,7 @@ fn eigenvalues_of_huge_matrices_stay_finite_and_right() {
             ),
         );
         let method = format!("rk:{}", file.display());
-        let o = steplab(&["eig", "-m", &method, "--omega", "1", "--format", "json"]);
-        assert!(o.status.success(), "{}", stderr(&o));
-        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let v = json(&["eig", "-m", &method, "--omega", "1", "--format", "json"]);
         let exact = 1.0 - a / 2.0;
         for l in v["eigenvalues"].as_array().unwrap() {
             let (re, im) = (l["re"].as_f64().unwrap(), l["im"].as_f64().unwrap());
@@ -573,29 +566,28 @@ fn studies_of_stiff_scenes_stop_at_a_step_cap() {
         ],
         "--max-steps",
     );
-    // The cap counts the runs' steps: 1948 on the oscillator's five runs.
-    refused(
-        &[
+    // The cap counts the runs' steps: 63 + 126 + 251 + 503 + 1005 = 1948
+    // for the oscillator's five runs over 2π from Δt = 0.1.
+    let capped = |cap: &str| {
+        let args = [
             "converge",
             "--scene",
             "oscillator",
             "-m",
             "rk4",
             "--max-steps",
-            "1947",
-        ],
-        "1.948e3 fixed steps",
+            cap,
+        ];
+        steplab(&args)
+    };
+    let (under, at) = (capped("1947"), capped("1948"));
+    assert_eq!(under.status.code(), Some(2));
+    assert!(
+        stderr(&under).contains("1.948e3 fixed steps"),
+        "{}",
+        stderr(&under)
     );
-    let o = steplab(&[
-        "converge",
-        "--scene",
-        "oscillator",
-        "-m",
-        "rk4",
-        "--max-steps",
-        "1948",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(at.status.success(), "{}", stderr(&at));
     refused(
         &[
             "work-precision",
