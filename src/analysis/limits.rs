@@ -21,9 +21,10 @@
 //!
 //! That test needs a tolerance small beside the slopes of real boundaries:
 //! a boundary where `ρ` crosses 1 at a slope `s` moves by about
-//! `9·tol/s` when the tolerance grows tenfold, which is more than 1 % of
-//! dopri5's Ω limit at 10⁻⁶ and of the trapezoidal rule's δ_monotone at
-//! 6·10⁻⁴. So the test runs at the tolerance or at [`ARTEFACT_REFERENCE`],
+//! `9·tol/s` when the tolerance grows tenfold, and a shallow crossing
+//! (dopri5's Ω limit, the trapezoidal rule's δ_monotone) moves by more than
+//! [`ARTEFACT_SHIFT`] once the tolerance is large. So the test runs at the
+//! tolerance or at [`ARTEFACT_REFERENCE`],
 //! whichever is smaller: a limit that is an artefact there is 0 at every
 //! larger tolerance, and a real one is searched out at the tolerance asked
 //! for. A larger tolerance thus never gives a smaller limit.
