@@ -140,9 +140,10 @@ pub fn advise(methods: &[Method], omega: f64, delta: f64, tol: f64) -> Advice {
         .par_iter()
         .map(|m| {
             let (force_evaluations, linear_solves) = cost_per_step(m, omega, delta);
+            let spectrum = spectrum(m, omega, delta);
             let base = Verdict {
                 method: m.name(),
-                class: Err(StepError::Singular),
+                class: spectrum.as_ref().map(|s| s.class(tol)).map_err(|e| *e),
                 stable: false,
                 monotone: false,
                 qualitatively_right: false,
@@ -154,18 +155,10 @@ pub fn advise(methods: &[Method], omega: f64, delta: f64, tol: f64) -> Advice {
                 solve: m.info().solve,
                 step_limit: ray_limit(m, omega, delta, &options),
             };
-            let s = match spectrum(m, omega, delta) {
-                Ok(s) => s,
-                Err(e) => {
-                    return Verdict {
-                        class: Err(e),
-                        ..base
-                    };
-                }
+            let (Ok(s), Ok(class)) = (spectrum, base.class) else {
+                return base;
             };
-            let class = s.class(tol);
             Verdict {
-                class: Ok(class),
                 stable: class != Class::Unstable,
                 monotone: class == Class::StableMonotone,
                 qualitatively_right: class != Class::Unstable
