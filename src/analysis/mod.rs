@@ -27,29 +27,30 @@ pub use linearise::{Amplification, amplification_matrix, amplification_matrix_n}
 pub use spectrum::{Class, Eigenvalue, SCALED_MAX, Spectrum, classify, rho_infinity, spectrum};
 pub use sweep::{BuiltinSweep, ClassCounts, Grid, Interval, SweepPoint, sweep, sweep_counts};
 
-// Public while the test suite reads them directly; each is to move behind
-// the API above (or into the crate's own tests).
+/// Building blocks below the API above, public only so that the test suite
+/// can assert the theory at each layer (the decision polynomials, the
+/// eigenvalue solvers, the invariants). Not part of the supported API: names
+/// here may change in any release.
 #[doc(hidden)]
-pub use decision::{Decision3, Decision4};
-#[doc(hidden)]
-pub use eigen::{deflated_eigenvalues, eigenvalues};
-#[doc(hidden)]
-pub use exact::{exact_propagator, step_error};
-#[doc(hidden)]
-pub use invariant::{
-    conserved_form_energy_bound, energy_error_bounds, energy_errors, invariant_quadratic,
-    modified_energy_bound,
-};
-#[doc(hidden)]
-pub use limits::limit_of;
-#[doc(hidden)]
-pub use spectrum::{deciding_eigenvalues, exact_eigenvalues, principal_pair, velocity_decay};
-#[doc(hidden)]
-pub use sweep::classify_point;
+pub mod internals {
+    pub use super::decision::{Decision3, Decision4};
+    pub use super::eigen::{deflated_eigenvalues, eigenvalues};
+    pub use super::exact::{exact_propagator, step_error};
+    pub use super::invariant::{
+        conserved_form_energy_bound, energy_error_bounds, energy_errors, invariant_quadratic,
+        modified_energy_bound,
+    };
+    pub use super::limits::limit_of;
+    pub use super::spectrum::{
+        deciding_eigenvalues, exact_eigenvalues, principal_pair, velocity_decay,
+    };
+    pub use super::sweep::classify_point;
+}
 
 // For the rest of the crate (plot kinds, scenes, check).
 pub(crate) use eigen::{DOUBLE_ROOT_RELATIVE, spectral_radius};
-pub(crate) use exact::one_step_map;
+pub(crate) use exact::{exact_propagator, one_step_map};
+pub(crate) use invariant::conserved_form_energy_bound;
 #[cfg(feature = "plot")]
 pub(crate) use limits::{delta_monotone, delta_stable, omega_stable};
 #[cfg(feature = "plot")]

@@ -9,7 +9,8 @@ use super::series::{
     Curve, PAST_LIMIT_DASH, curve_layers, limit_along, method_series, samples, short, value_at,
 };
 use super::{Kind, Plot, PlotError, Request, phrase};
-use crate::analysis::{Limit, LimitOptions, delta_monotone, delta_stable, velocity_decay};
+use crate::analysis::internals::velocity_decay;
+use crate::analysis::{Limit, LimitOptions, delta_monotone, delta_stable};
 use crate::figure::{Axis, Figure, Ink, Layer, Legend, Marker, Panel, Shape, Stroke, Swatch};
 use crate::method::Method;
 

@@ -173,7 +173,8 @@ pub fn step_limit<M: crate::method::Integrator>(
     chain: &Chain,
     options: &crate::analysis::LimitOptions,
 ) -> crate::analysis::Limit {
-    use crate::analysis::{amplification_matrix_n, eigenvalues, limit_of, spectral_radius};
+    use crate::analysis::internals::{eigenvalues, limit_of};
+    use crate::analysis::{amplification_matrix_n, spectral_radius};
     let zero = DVector::zeros(chain.n);
     limit_of(
         |dt, tol| {

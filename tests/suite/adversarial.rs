@@ -227,9 +227,8 @@ fn no_order_is_fitted_through_runs_that_lost_the_motion() {
 /// every δ and passes 1 at δ ≈ 2.7853; forward Euler's 1 − δ passes −1 at 2.
 #[test]
 fn at_omega_zero_a_root_of_any_size_decides_the_class() {
-    use steplab::analysis::{
-        Class, DEFAULT_TOLERANCE, amplification_matrix, classify, eigenvalues,
-    };
+    use steplab::analysis::internals::eigenvalues;
+    use steplab::analysis::{Class, DEFAULT_TOLERANCE, amplification_matrix, classify};
     use steplab::method::{CATALOGUE, Method};
     let tol = DEFAULT_TOLERANCE;
     let class = |m: &Method, delta: f64| {

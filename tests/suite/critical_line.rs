@@ -5,7 +5,8 @@
 //! pair (|Im λ| ≈ 1e-9, damping ratios of 1e7). Checked point by point
 //! against the stability functions, and `eig` against `sweep` on the line.
 
-use steplab::analysis::{BuiltinSweep, Class, Grid, Interval, classify_point, spectrum};
+use steplab::analysis::internals::classify_point;
+use steplab::analysis::{BuiltinSweep, Class, Grid, Interval, spectrum};
 use steplab::method::Method;
 
 type Stability = fn(f64) -> f64;
@@ -206,7 +207,8 @@ fn kernels_agree_with_eig(grid: &Grid, every_class: bool) {
 #[test]
 fn the_cubic_decision_agrees_with_the_eigenvalues() {
     use crate::common::{class_by_eigenvalues, class_of_decision};
-    use steplab::analysis::{Decision3, amplification_matrix};
+    use steplab::analysis::amplification_matrix;
+    use steplab::analysis::internals::Decision3;
     // Logarithmic in Ω (the extremes, where roots cluster), then the
     // default sweep's plane (0, 4]², where it must decide.
     let log: Vec<f64> = (0..=56)

@@ -6,9 +6,8 @@
 //! 4×4 `G`, against faer's eigenvalues over the plane.
 
 use num_complex::Complex64;
-use steplab::analysis::{
-    Amplification, Class, Decision3, Decision4, amplification_matrix, classify,
-};
+use steplab::analysis::internals::{Decision3, Decision4};
+use steplab::analysis::{Amplification, Class, amplification_matrix, classify};
 
 use crate::common::{class_by_eigenvalues, class_of_decision};
 

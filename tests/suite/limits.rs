@@ -7,9 +7,8 @@ use approx::relative_eq;
 
 use crate::common::{root, taylor};
 use num_complex::Complex64;
-use steplab::analysis::{
-    Class, Limit, LimitOptions, amplification_matrix, classify, limit_of, limits,
-};
+use steplab::analysis::internals::limit_of;
+use steplab::analysis::{Class, Limit, LimitOptions, amplification_matrix, classify, limits};
 use steplab::method::{Method, Newmark};
 
 /// Stable at `(Ω, δ)` as the limit search decides it ([`classify`]); a

@@ -7,9 +7,9 @@ use crate::common;
 use approx::relative_eq;
 
 use num_complex::Complex64;
+use steplab::analysis::internals::{eigenvalues, exact_propagator, step_error};
 use steplab::analysis::{
-    Amplification, amplification_matrix, amplification_matrix_n, cost_per_step, eigenvalues,
-    exact_propagator, spectrum, step_error,
+    Amplification, amplification_matrix, amplification_matrix_n, cost_per_step, spectrum,
 };
 use steplab::method::{Integrator, Method, Newmark};
 use steplab::model::{DVector, LinearForce};
@@ -346,7 +346,8 @@ fn closed_form_eigenvalues_match_faer() {
 
 #[test]
 fn sweeps_in_lanes_equal_point_by_point_analysis() {
-    use steplab::analysis::{BuiltinSweep, Grid, Interval, classify_point, sweep};
+    use steplab::analysis::internals::classify_point;
+    use steplab::analysis::{BuiltinSweep, Grid, Interval, sweep};
     // 9 points per row: one full chunk of eight lanes and a remainder of one.
     let grid = Grid {
         omega: Interval { lo: 0.0, hi: 3.5 },
@@ -386,7 +387,7 @@ fn symplectic_euler_conserves_the_closed_form_quadratic() {
             .unwrap()
             .mat2()
             .unwrap();
-        let q = steplab::analysis::invariant_quadratic(&g).expect("det 1, complex pair");
+        let q = steplab::analysis::internals::invariant_quadratic(&g).expect("det 1, complex pair");
         let w2 = omega * omega;
         assert!(
             (q[0][1] / q[0][0] + 0.5).abs() < 1e-12 && (q[1][0] / q[0][0] + 0.5).abs() < 1e-12,
@@ -404,7 +405,7 @@ fn symplectic_euler_conserves_the_closed_form_quadratic() {
             .mat2()
             .unwrap();
         assert!(
-            steplab::analysis::invariant_quadratic(&g).is_none(),
+            steplab::analysis::internals::invariant_quadratic(&g).is_none(),
             "{spec}"
         );
     }
@@ -417,7 +418,7 @@ fn velocity_decay_of_a_larger_state_is_its_closed_form_root() {
     // per step, beside the rigid-body 1 and the redundant root 0.
     let hht = m("hht-alpha:alpha=0");
     for delta in [0.1, 0.5, 1.0, 3.0, 10.0] {
-        let r = steplab::analysis::velocity_decay(&hht, delta);
+        let r = steplab::analysis::internals::velocity_decay(&hht, delta);
         let want = (1.0 - 0.5 * delta) / (1.0 + 0.5 * delta);
         assert!((r - want).abs() < 1e-12, "δ = {delta}: {r} vs {want}");
     }
@@ -433,14 +434,14 @@ fn velocity_decay_of_a_larger_state_is_its_closed_form_root() {
         } else {
             1.0 / a
         };
-        let r = steplab::analysis::velocity_decay(&bdf2, delta);
+        let r = steplab::analysis::internals::velocity_decay(&bdf2, delta);
         assert!((r - want).abs() < 1e-12, "BDF2 δ = {delta}: {r} vs {want}");
     }
 }
 
 #[test]
 fn exact_eigenvalues_and_the_principal_pair_follow_the_closed_forms() {
-    use steplab::analysis::{exact_eigenvalues, principal_pair};
+    use steplab::analysis::internals::{exact_eigenvalues, principal_pair};
     // e^{−δ/2 ± i√(Ω² − δ²/4)} for an underdamped point, e^{−δ/2 ± √(δ²/4 − Ω²)} overdamped.
     let [a, b] = exact_eigenvalues(0.8, 0.6);
     let (re, im) = (
@@ -494,7 +495,7 @@ fn on_the_critical_line_a_complex_numerical_pair_has_no_period_error() {
 
 #[test]
 fn deciding_eigenvalues_leave_out_one_rigid_body_root_at_k_0() {
-    use steplab::analysis::{deciding_eigenvalues, deflated_eigenvalues};
+    use steplab::analysis::internals::{deciding_eigenvalues, deflated_eigenvalues};
     // Trapezoidal on a = −Dv: roots 1 (rigid) and (1 − δ/2)/(1 + δ/2).
     let g = amplification_matrix(&m("trapezoidal"), 0.0, 1.0).unwrap();
     let roots = deciding_eigenvalues(&g, 0.0);
@@ -523,7 +524,7 @@ fn energy_error_bounds_of_symplectic_euler_are_the_closed_form_extremes() {
     let w2 = omega * omega;
     let q = [[w2, -0.5 * w2], [-0.5 * w2, 1.0]];
     let e = [[0.5 * w2, 0.0], [0.0, 0.5]];
-    let (lo, hi) = steplab::analysis::energy_error_bounds(&q, &e, [1.0, 0.0]);
+    let (lo, hi) = steplab::analysis::internals::energy_error_bounds(&q, &e, [1.0, 0.0]);
     let (want_lo, want_hi) = (
         1.0 / (1.0 + omega / 2.0) - 1.0,
         1.0 / (1.0 - omega / 2.0) - 1.0,

@@ -225,9 +225,9 @@ fn symplectic_energy_error_stays_within_the_conserved_form_bound() {
         ("central-difference", 1.0),
     ] {
         let method: Method = m.parse().unwrap();
-        let bound = steplab::analysis::modified_energy_bound(&method, omega)
+        let bound = steplab::analysis::internals::modified_energy_bound(&method, omega)
             .expect("a conserved form exists");
-        let worst = steplab::analysis::energy_errors(&method, omega, 20_000)
+        let worst = steplab::analysis::internals::energy_errors(&method, omega, 20_000)
             .into_iter()
             .fold(0.0, f64::max);
         assert!(
@@ -242,7 +242,8 @@ fn symplectic_energy_error_stays_within_the_conserved_form_bound() {
     // No conserved form where the step damps or amplifies.
     for m in ["forward-euler", "backward-euler", "rk4"] {
         assert!(
-            steplab::analysis::modified_energy_bound(&m.parse::<Method>().unwrap(), 0.5).is_none(),
+            steplab::analysis::internals::modified_energy_bound(&m.parse::<Method>().unwrap(), 0.5)
+                .is_none(),
             "{m}"
         );
     }

@@ -738,7 +738,7 @@ fn series_pixels(svg: &str, label: &str) -> (Vec<(f64, f64)>, Vec<&'static str>)
 
 #[test]
 fn the_conserved_form_bound_has_its_closed_form() {
-    use steplab::analysis::{conserved_form_energy_bound, modified_energy_bound};
+    use steplab::analysis::internals::{conserved_form_energy_bound, modified_energy_bound};
     // Kick–drift symplectic Euler on x'' = −x conserves Q = x² + v² − h·x·v,
     // whose matrix has eigenvalues 1 ∓ h/2 along (1, ±1), as E's does. From
     // (1, 0) (Q₀ = 1, E₀ = 1/2), |q|² on the ellipse ranges over
