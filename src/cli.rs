@@ -225,7 +225,10 @@ pub struct CheckArgs {
     /// spec; a file method's path relative to the spec) and omega_stable /
     /// delta_stable / delta_monotone (number or "unbounded"), area_preserving,
     /// rho_infinity = X, spectral_radius = { omega = W, delta = D, value = X },
-    /// order = N (observed on the oscillator, ±0.1), unconditionally_stable.
+    /// order = N (observed on the oscillator, ±0.1), unconditionally_stable,
+    /// declared = true, dispersion_order = Q and dissipation_order = R (or
+    /// "none") on a = −Kx, dispersion_constant / dissipation_constant = C
+    /// (relative 1e-6), periodicity_interval (number or "unbounded").
     /// See examples/seed-limits.toml and examples/family-limits.toml.
     #[arg(value_name = "SPEC.toml")]
     pub spec: PathBuf,

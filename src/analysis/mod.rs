@@ -6,6 +6,7 @@
 
 mod advise;
 mod decision;
+mod dispersion;
 mod eigen;
 mod exact;
 mod invariant;
@@ -19,6 +20,7 @@ mod sweep;
 // What a user needs: the limits, one point's spectrum and class, `G`
 // itself, the sweep of the plane, advice for a concrete spring.
 pub use advise::{Advice, Verdict, advise, cost_per_step};
+pub use dispersion::{Dispersion, dispersion};
 pub use limits::{
     DEFAULT_MAX, DEFAULT_TOLERANCE, Limit, LimitOptions, Limits, SpringDamper, StepLimits, limits,
     step_limits,

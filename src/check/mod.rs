@@ -34,6 +34,12 @@
 //! spectral_radius = { omega = 1.0, delta = 0.0, value = 0.98931 }
 //! order = 2                               # observed on the oscillator, ±0.1
 //! unconditionally_stable = true           # stable at every Ω and every δ (1e-4 to 1e8)
+//! [[expect]]
+//! method = "rk4"                          # on a = −ω²x with H = Ω:
+//! dispersion_order = 4                    # H − θ = H⁵/120 + …
+//! dispersion_constant = 0.008333333333333333
+//! dissipation_order = 5                   # 1 − ρ = H⁶/144 + … ("none" where ρ = 1)
+//! periodicity_interval = 0                # |λ| = 1 nowhere: it damps
 //! ```
 
 mod declared;
@@ -48,8 +54,9 @@ use crate::math;
 use serde::Serialize;
 
 use crate::analysis::{
-    Class, DEFAULT_MAX, DEFAULT_TOLERANCE, Limit, LimitOptions, amplification_matrix, classify,
-    deciding_spectral_radius, limits, one_step_map, rho_infinity, spectral_radius_at,
+    Class, DEFAULT_MAX, DEFAULT_TOLERANCE, Dispersion, Limit, LimitOptions, amplification_matrix,
+    classify, deciding_spectral_radius, dispersion, limits, one_step_map, rho_infinity,
+    spectral_radius_at,
 };
 use crate::method::Integrator;
 use crate::scene::{BuiltinScene, Oscillator};
@@ -63,6 +70,9 @@ pub const AREA_SAMPLES: usize = 200;
 pub const UNCONDITIONAL_SAMPLES: usize = 240;
 /// How far an order observed on the oscillator may be from the expected one.
 pub const ORDER_TOLERANCE: f64 = 0.1;
+/// Relative tolerance on dispersion and dissipation constants: they are
+/// extrapolated from samples that carry round-off (see [`dispersion`]).
+pub const CONSTANT_TOLERANCE: f64 = 1e-6;
 
 /// One expectation about a method, carrying its expected value.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -98,6 +108,17 @@ pub enum Expect {
     /// Whether the step's Jacobian on a nonlinear force preserves area
     /// (`|det J − 1| ≤` [`SYMPLECTIC_DEFECT`]): symplectic, for one degree of freedom.
     Symplectic(bool),
+    /// The dispersion (phase-lag) order `q`: `H − θ = c·H^{q+1} + …` ([`dispersion`]).
+    DispersionOrder(u32),
+    /// Its leading constant `c`, to [`CONSTANT_TOLERANCE`] relative.
+    DispersionConstant(f64),
+    /// The dissipation order `r`: `1 − ρ = c·H^{r+1} + …`; `None` for a
+    /// method whose principal pair stays on the unit circle.
+    DissipationOrder(Option<u32>),
+    /// Its leading constant `c`, to [`CONSTANT_TOLERANCE`] relative.
+    DissipationConstant(f64),
+    /// The end of the periodicity interval ([`Dispersion::periodicity_interval`]).
+    PeriodicityInterval(Limit),
 }
 
 impl Expect {
@@ -114,6 +135,11 @@ impl Expect {
             Expect::Order(_) => "order",
             Expect::NonlinearOrder(_) => "nonlinear_order",
             Expect::Symplectic(_) => "symplectic",
+            Expect::DispersionOrder(_) => "dispersion_order",
+            Expect::DispersionConstant(_) => "dispersion_constant",
+            Expect::DissipationOrder(_) => "dissipation_order",
+            Expect::DissipationConstant(_) => "dissipation_constant",
+            Expect::PeriodicityInterval(_) => "periodicity_interval",
         }
     }
 
@@ -229,6 +255,18 @@ pub fn check<M: Integrator>(
         )
     });
     let limits = needs_limits.then(|| limits(method, &options.limits));
+    let needs_dispersion = expects.iter().any(|e| {
+        matches!(
+            e,
+            Expect::DispersionOrder(_)
+                | Expect::DispersionConstant(_)
+                | Expect::DissipationOrder(_)
+                | Expect::DissipationConstant(_)
+                | Expect::PeriodicityInterval(_)
+        )
+    });
+    let dispersion: Option<Dispersion> =
+        needs_dispersion.then(|| dispersion(method).ok()).flatten();
     let tol = options.tolerance;
     expects
         .iter()
@@ -249,6 +287,17 @@ pub fn check<M: Integrator>(
             };
             let order = |measured: Option<f64>, expected: f64, within: f64| {
                 let pass = measured.is_some_and(|m| (m - expected).abs() <= within);
+                (Measured::Value(measured), pass)
+            };
+            let whole = |measured: Option<u32>, expected: Option<u32>| {
+                (
+                    Measured::Value(measured.map(f64::from)),
+                    dispersion.is_some() && measured == expected,
+                )
+            };
+            let constant = |measured: Option<f64>, expected: f64| {
+                let pass = measured
+                    .is_some_and(|m| (m - expected).abs() <= CONSTANT_TOLERANCE * expected.abs());
                 (Measured::Value(measured), pass)
             };
             let (measured, pass) = match *expect {
@@ -287,6 +336,26 @@ pub fn check<M: Integrator>(
                     let defect = symplectic_defect(method);
                     holds((defect <= SYMPLECTIC_DEFECT, defect), e)
                 }
+                Expect::DispersionOrder(e) => whole(
+                    dispersion.as_ref().and_then(|d| d.dispersion_order),
+                    Some(e),
+                ),
+                Expect::DissipationOrder(e) => {
+                    whole(dispersion.as_ref().and_then(|d| d.dissipation_order), e)
+                }
+                Expect::DispersionConstant(e) => {
+                    constant(dispersion.as_ref().and_then(|d| d.dispersion_constant), e)
+                }
+                Expect::DissipationConstant(e) => {
+                    constant(dispersion.as_ref().and_then(|d| d.dissipation_constant), e)
+                }
+                Expect::PeriodicityInterval(e) => match &dispersion {
+                    Some(d) => (
+                        Measured::Limit(d.periodicity_interval),
+                        limits_agree(e, d.periodicity_interval, tol),
+                    ),
+                    None => (Measured::Value(None), false),
+                },
             };
             Outcome {
                 method: name.clone(),

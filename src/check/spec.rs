@@ -50,6 +50,11 @@ struct RawExpect {
     order: Option<Spanned<f64>>,
     unconditionally_stable: Option<bool>,
     declared: Option<bool>,
+    periodicity_interval: Option<Spanned<RawLimit>>,
+    dispersion_order: Option<Spanned<f64>>,
+    dispersion_constant: Option<Spanned<f64>>,
+    dissipation_order: Option<Spanned<RawLimit>>,
+    dissipation_constant: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -158,7 +163,12 @@ fn shapes(text: &str, file: &str) -> Result<(), SpecFileError> {
     };
     for (n, e) in expects.iter().enumerate() {
         let Value::Table(e) = e else { continue };
-        for key in ["omega_stable", "delta_stable", "delta_monotone"] {
+        for key in [
+            "omega_stable",
+            "delta_stable",
+            "delta_monotone",
+            "periodicity_interval",
+        ] {
             match e.get(key) {
                 None | Some(Value::Float(_) | Value::Integer(_)) => {}
                 Some(Value::String(s)) if s == "unbounded" => {}
@@ -171,7 +181,25 @@ fn shapes(text: &str, file: &str) -> Result<(), SpecFileError> {
                 }
             }
         }
-        for key in ["rho_infinity", "order"] {
+        if let Some(v) = e
+            .get("dissipation_order")
+            .filter(|v| !(number(v) || matches!(v, Value::String(s) if s == NO_DISSIPATION_ORDER)))
+        {
+            return Err(err(
+                "dissipation_order",
+                Some(n),
+                format!(
+                    "key 'dissipation_order': expected a whole number ≥ 1 or \"none\", got {v}"
+                ),
+            ));
+        }
+        for key in [
+            "rho_infinity",
+            "order",
+            "dispersion_order",
+            "dispersion_constant",
+            "dissipation_constant",
+        ] {
             if let Some(v) = e.get(key).filter(|v| !number(v)) {
                 return Err(err(
                     key,
@@ -297,10 +325,15 @@ fn limit_expectations(e: &RawExpect, at: &At<'_>) -> Result<Vec<Expect>, SpecFil
         &'e Option<Spanned<RawLimit>>,
         fn(Limit) -> Expect,
     );
-    let limits: [LimitKey<'_>; 3] = [
+    let limits: [LimitKey<'_>; 4] = [
         ("omega_stable", &e.omega_stable, Expect::OmegaStable),
         ("delta_stable", &e.delta_stable, Expect::DeltaStable),
         ("delta_monotone", &e.delta_monotone, Expect::DeltaMonotone),
+        (
+            "periodicity_interval",
+            &e.periodicity_interval,
+            Expect::PeriodicityInterval,
+        ),
     ];
     let mut expects = Vec::new();
     for (key, value, expect) in limits {
@@ -347,6 +380,70 @@ fn spectral_radius_expectation(
     })
 }
 
+/// The word for "no dissipation order" (`ρ = 1` at every small `H`).
+const NO_DISSIPATION_ORDER: &str = "none";
+
+/// A whole number ≥ 1 (an order), or the message for `key`.
+fn whole_order(v: &Spanned<f64>, key: &str, at: &At<'_>) -> Result<u32, SpecFileError> {
+    let x = at.number(
+        v,
+        |x| x.fract() == 0.0 && (1.0..=100.0).contains(&x),
+        &format!("key '{key}': expected a whole number from 1 to 100, e.g. {key} = 4"),
+    )?;
+    Ok(x as u32)
+}
+
+/// The expectations on dispersion and dissipation an `[[expect]]` table gives.
+fn dispersion_expectations(e: &RawExpect, at: &At<'_>) -> Result<Vec<Expect>, SpecFileError> {
+    let mut expects = Vec::new();
+    if let Some(q) = &e.dispersion_order {
+        expects.push(Expect::DispersionOrder(whole_order(
+            q,
+            "dispersion_order",
+            at,
+        )?));
+    }
+    if let Some(r) = &e.dissipation_order {
+        let order = match r.get_ref() {
+            RawLimit::Word(w) if w == NO_DISSIPATION_ORDER => None,
+            RawLimit::Number(x) => Some(whole_order(
+                &Spanned::new(r.span(), *x),
+                "dissipation_order",
+                at,
+            )?),
+            RawLimit::Word(_) => {
+                return Err(at.error(
+                    Some(r.span()),
+                    "key 'dissipation_order': expected a whole number ≥ 1 or \"none\"".into(),
+                ));
+            }
+        };
+        expects.push(Expect::DissipationOrder(order));
+    }
+    for (key, value, expect) in [
+        (
+            "dispersion_constant",
+            &e.dispersion_constant,
+            Expect::DispersionConstant as fn(f64) -> Expect,
+        ),
+        (
+            "dissipation_constant",
+            &e.dissipation_constant,
+            Expect::DissipationConstant,
+        ),
+    ] {
+        if let Some(c) = value {
+            let c = at.number(
+                c,
+                |c| c.is_finite() && c != 0.0,
+                &format!("key '{key}': expected a finite number other than 0"),
+            )?;
+            expects.push(expect(c));
+        }
+    }
+    Ok(expects)
+}
+
 /// One `[[expect]]` table: its method and what is expected of it.
 fn expectation(e: &RawExpect, at: &At<'_>) -> Result<(Method, Vec<Expect>), SpecFileError> {
     let method: Method = method_in_spec(e.method.get_ref(), at.file)
@@ -374,6 +471,7 @@ fn expectation(e: &RawExpect, at: &At<'_>) -> Result<(Method, Vec<Expect>), Spec
         )?;
         expects.push(Expect::Order(v));
     }
+    expects.extend(dispersion_expectations(e, at)?);
     if e.declared == Some(true) {
         expects.extend(Expect::declared(&method));
     }
@@ -381,7 +479,7 @@ fn expectation(e: &RawExpect, at: &At<'_>) -> Result<(Method, Vec<Expect>), Spec
         return Err(at.error(
             Some(e.method.span()),
             format!(
-                "the expectation for '{}' checks nothing: add omega_stable, delta_stable, delta_monotone, area_preserving, rho_infinity, spectral_radius, order, unconditionally_stable or declared = true",
+                "the expectation for '{}' checks nothing: add omega_stable, delta_stable, delta_monotone, area_preserving, rho_infinity, spectral_radius, order, unconditionally_stable, dispersion_order, dissipation_order, periodicity_interval or declared = true",
                 e.method.get_ref()
             ),
         ));

@@ -33,18 +33,26 @@ impl Checked {
     }
 }
 
+/// A dissipation order that does not exist: `ρ = 1` at every small `H`.
+const NO_DISSIPATION: &str = "none";
+
 fn expected_cell(e: &Expect) -> Cell {
     match *e {
-        Expect::OmegaStable(l) | Expect::DeltaStable(l) | Expect::DeltaMonotone(l) => {
-            Cell::Limit(l)
-        }
         Expect::AreaPreserving(h) | Expect::UnconditionallyStable(h) | Expect::Symplectic(h) => {
             Cell::Flag(h)
         }
+        Expect::OmegaStable(l)
+        | Expect::DeltaStable(l)
+        | Expect::DeltaMonotone(l)
+        | Expect::PeriodicityInterval(l) => Cell::Limit(l),
         Expect::RhoInfinity(v)
         | Expect::SpectralRadius { value: v, .. }
         | Expect::Order(v)
-        | Expect::NonlinearOrder(v) => Cell::Number(v),
+        | Expect::NonlinearOrder(v)
+        | Expect::DispersionConstant(v)
+        | Expect::DissipationConstant(v) => Cell::Number(v),
+        Expect::DispersionOrder(q) | Expect::DissipationOrder(Some(q)) => Cell::Count(q.into()),
+        Expect::DissipationOrder(None) => Cell::text(NO_DISSIPATION),
     }
 }
 
@@ -111,6 +119,9 @@ impl Tabular for Checked {
                     },
                     num(defect)
                 )),
+                Measured::Value(None) if matches!(o.expect, Expect::DissipationOrder(_)) => {
+                    Cell::text(NO_DISSIPATION)
+                }
                 Measured::Value(None) => Cell::text("no order fits"),
                 m => measured_cell(&m),
             };

@@ -2,7 +2,7 @@
 
 use std::io::Write;
 
-use crate::analysis::{Eigenvalue, Spectrum, spectrum};
+use crate::analysis::{Dispersion, Eigenvalue, Spectrum, dispersion, spectrum};
 use serde::Serialize;
 
 use super::Failure;
@@ -26,14 +26,19 @@ fn list(ls: &[Eigenvalue]) -> String {
     ls.iter().map(complex).collect::<Vec<_>>().join(", ")
 }
 
-/// The spectrum at one point.
+/// The spectrum at one point, and the method's dispersion and dissipation
+/// (left out where a step at a small `H` fails).
 #[derive(Serialize)]
-#[serde(transparent)]
-struct Eig(Spectrum);
+struct Eig {
+    #[serde(flatten)]
+    spectrum: Spectrum,
+    #[serde(flatten)]
+    dispersion: Option<Dispersion>,
+}
 
 impl Eig {
     fn head(&self) -> Vec<(String, Cell)> {
-        let s = &self.0;
+        let s = &self.spectrum;
         vec![
             ("method".into(), Cell::text(&s.method)),
             ("omega".into(), Cell::Number(s.omega)),
@@ -42,20 +47,23 @@ impl Eig {
     }
 
     fn tail(&self) -> Vec<(String, Cell)> {
-        let s = &self.0;
+        let s = &self.spectrum;
         vec![
             ("det".into(), Cell::Number(s.det)),
             ("period_error".into(), Cell::opt(s.period_error)),
             ("damping_ratio".into(), Cell::opt(s.damping_ratio)),
             ("class".into(), Cell::text(s.class.name())),
         ]
+        .into_iter()
+        .chain(self.dispersion.iter().flat_map(super::dispersion_cells))
+        .collect()
     }
 }
 
 impl Tabular for Eig {
     /// Every entry and eigenvalue in a column of its own: `g01`, `eig1_re`, `eig1_im`.
     fn table(&self) -> Table {
-        let s = &self.0;
+        let s = &self.spectrum;
         let m = s.state.len();
         let mut pairs = self.head();
         pairs.push(("state".into(), Cell::Text(s.state.join(" "))));
@@ -76,7 +84,7 @@ impl Tabular for Eig {
 
     /// The matrix on one line, the principal pair apart from the spurious roots.
     fn terminal(&self) -> Table {
-        let s = &self.0;
+        let s = &self.spectrum;
         let matrix = s
             .matrix
             .iter()
@@ -116,5 +124,13 @@ pub fn run(a: EigArgs, out: &mut impl Write) -> Result<(), Failure> {
             num(a.delta)
         ))
     })?;
-    Ok(export::write(&Eig(s), a.format, out)?)
+    let d = dispersion(&a.method).ok();
+    Ok(export::write(
+        &Eig {
+            spectrum: s,
+            dispersion: d,
+        },
+        a.format,
+        out,
+    )?)
 }

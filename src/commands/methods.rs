@@ -2,7 +2,7 @@
 
 use std::io::Write;
 
-use crate::analysis::cost_per_step;
+use crate::analysis::{Dispersion, cost_per_step, dispersion};
 use crate::method::{Integrator, Method, MethodInfo};
 use serde::Serialize;
 
@@ -21,6 +21,10 @@ struct Listed {
     force_evaluations: u64,
     /// Linear solves per steady-state step on the same force.
     linear_solves: u64,
+    /// Dispersion and dissipation on `a = −ω²x` (left out where a step at
+    /// a small `H` fails).
+    #[serde(flatten)]
+    dispersion: Option<Dispersion>,
 }
 
 /// The methods listed.
@@ -29,7 +33,10 @@ struct Listed {
 struct Listing(Vec<Listed>);
 
 impl Tabular for Listing {
+    /// The dispersion and dissipation orders as `disp` and `diss` (`none`:
+    /// no dissipation); their constants are in the JSON.
     fn table(&self) -> Table {
+        let order = |o: Option<u32>| o.map_or(Cell::Missing, |o| Cell::Count(o.into()));
         let mut t = Table::rows([
             "name",
             "family",
@@ -38,6 +45,8 @@ impl Tabular for Listing {
             "solve",
             "symplectic",
             "order",
+            "disp",
+            "diss",
             "description",
         ]);
         for l in &self.0 {
@@ -51,6 +60,13 @@ impl Tabular for Listing {
                 l.info
                     .order
                     .map_or(Cell::Missing, |o| Cell::Count(o.into())),
+                order(l.dispersion.as_ref().and_then(|d| d.dispersion_order)),
+                match &l.dispersion {
+                    Some(d) => d
+                        .dissipation_order
+                        .map_or(Cell::text("none"), |o| Cell::Count(o.into())),
+                    None => Cell::Missing,
+                },
                 Cell::text(&l.info.description),
             ]);
         }
@@ -68,6 +84,7 @@ pub fn run(a: MethodsArgs, out: &mut impl Write) -> Result<(), Failure> {
                 state: m.layout().iter().map(|c| c.name).collect(),
                 force_evaluations,
                 linear_solves,
+                dispersion: dispersion(m).ok(),
             }
         })
         .collect();

@@ -19,7 +19,7 @@ use std::io::{self, BufWriter, Write};
 use crate::method::Method;
 
 use crate::cli::Command;
-use crate::export::exact;
+use crate::export::{Cell, exact};
 
 /// Why a command did not succeed, with the exit code it maps to.
 pub struct Failure {
@@ -107,6 +107,32 @@ pub(crate) fn write_plot(
         inputs,
     };
     crate::outfile::write(path, plot.svg().as_bytes(), &rules)
+}
+
+/// The dispersion and dissipation fields of a record, as `eig` shows them
+/// (`none`: the principal pair stays on the unit circle).
+pub(crate) fn dispersion_cells(d: &crate::analysis::Dispersion) -> Vec<(String, Cell)> {
+    let order = |o: Option<u32>| o.map_or(Cell::Missing, |o| Cell::Count(o.into()));
+    vec![
+        ("dispersion_order".into(), order(d.dispersion_order)),
+        (
+            "dispersion_constant".into(),
+            Cell::opt(d.dispersion_constant),
+        ),
+        (
+            "dissipation_order".into(),
+            d.dissipation_order
+                .map_or(Cell::text("none"), |o| Cell::Count(o.into())),
+        ),
+        (
+            "dissipation_constant".into(),
+            Cell::opt(d.dissipation_constant),
+        ),
+        (
+            "periodicity_interval".into(),
+            Cell::Limit(d.periodicity_interval),
+        ),
+    ]
 }
 
 pub(crate) fn all_if_empty(methods: Vec<Method>) -> Vec<Method> {

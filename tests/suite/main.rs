@@ -16,6 +16,7 @@ mod cli;
 mod critical_line;
 mod decision;
 mod declared;
+mod dispersion;
 mod failure;
 mod families;
 mod figures;
