@@ -76,6 +76,7 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
         .zip(&series)
         .map(|((name, (stable, _, points)), s)| Curve {
             label: name.clone(),
+            note: String::new(),
             series: *s,
             points: points.clone(),
             limit: limit_along(*stable, 1.0).filter(|d| *d < hi),

@@ -117,6 +117,7 @@ fn curves(names: &[String], traces: &[Trace], series: &[usize]) -> Vec<Curve> {
         .zip(series)
         .map(|((name, t), s)| Curve {
             label: name.clone(),
+            note: String::new(),
             series: *s,
             points: t.points.clone(),
             limit: None,

@@ -72,6 +72,7 @@ pub const KINDS: &[Kind] = &[
     region::KIND,
     response::SPECTRAL_RADIUS,
     response::PERIOD_ERROR,
+    response::PHASE_LAG,
     response::DAMPING,
     study::WORK_PRECISION,
     study::CONVERGENCE,

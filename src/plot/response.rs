@@ -1,4 +1,4 @@
-//! `spectral-radius`, `period-error`, `damping`: what one step does to an
+//! `spectral-radius`, `period-error`, `phase-lag`, `damping`: what one step does to an
 //! undamped oscillation x'' = −Kx, against Ω = Δt·√K or against the step in
 //! periods Δt/T = Ω/2π (the structural-dynamics charts of Hilber, Hughes and
 //! Taylor 1977 and Chung and Hulbert 1993), each curve drawn dotted past its
@@ -8,7 +8,7 @@ use rayon::prelude::*;
 
 use super::series::{Curve, builtin_methods, curve_layers, limit_along, method_series, samples};
 use super::{Kind, Plot, PlotError, Request, XQuantity, capitalised, phrase};
-use crate::analysis::{Limit, LimitOptions, omega_stable, rho_infinity, spectrum};
+use crate::analysis::{Limit, LimitOptions, dispersion, omega_stable, rho_infinity, spectrum};
 use crate::figure::{Axis, Figure, Ink, Layer, Legend, Marker, Panel, Shape, Stroke, Swatch};
 use crate::method::Method;
 
@@ -29,6 +29,14 @@ pub(super) const PERIOD_ERROR: Kind = Kind {
     summary: "relative period error of the principal pair against Ω (log–log, magnitudes) or Δt/T (period elongation, signed)",
     options: OPTIONS,
     build: |r| build(r, Quantity::PeriodError),
+};
+
+/// `phase-lag`.
+pub(super) const PHASE_LAG: Kind = Kind {
+    name: "phase-lag",
+    summary: "phase lag Ω − θ of the principal pair per step against Ω (log–log, magnitudes), each curve labelled with its slope q + 1 (dispersion order q); every built-in by default",
+    options: OPTIONS,
+    build: |r| build(r, Quantity::PhaseLag),
 };
 
 /// `damping`.
@@ -56,6 +64,7 @@ pub const STRUCTURAL_MEMBERS: [&str; 9] = [
 enum Quantity {
     SpectralRadius,
     PeriodError,
+    PhaseLag,
     Damping,
 }
 
@@ -158,11 +167,12 @@ fn radius_axis(
 /// reference line at 0 when the values are signed.
 fn error_axis(quantity: Quantity, log_y: bool, computed: &[Computed]) -> (Axis, Vec<Layer>) {
     let period = quantity == Quantity::PeriodError;
+    let lag = quantity == Quantity::PhaseLag;
     if log_y {
-        let label = if period {
-            "|T̄/T − 1|"
-        } else {
-            "|ξ̄| = |ln ρ| / θ"
+        let label = match quantity {
+            Quantity::PeriodError => "|T̄/T − 1|",
+            Quantity::PhaseLag => "|Ω − θ|  (radians per step)",
+            _ => "|ξ̄| = |ln ρ| / θ",
         };
         // Down to where the smallest curve starts, at most 14 decades.
         let top = data_max(computed, |v| v > 0.0).min(10.0);
@@ -176,6 +186,8 @@ fn error_axis(quantity: Quantity, log_y: bool, computed: &[Computed]) -> (Axis, 
     } else {
         let label = if period {
             "(T̄ − T) / T"
+        } else if lag {
+            "Ω − θ  (radians per step)"
         } else {
             "ξ̄ = −ln ρ / θ"
         };
@@ -207,6 +219,16 @@ fn title_and_what(quantity: Quantity, x: XQuantity) -> (&'static str, &'static s
         (Quantity::PeriodError, XQuantity::PeriodRatio) => (
             "Period elongation against Δt/T (x'' = −Kx)",
             "the relative period error Ω/θ − 1 of the principal pair, signed: positive where the numerical period is longer",
+        ),
+        (Quantity::PhaseLag, XQuantity::Omega) => (
+            "Phase lag per step |Ω − θ|",
+            "how far the principal pair ρe^(±iθ) turns short of the exact angle Ω per step (magnitude, log–log); \
+             a lag c·Ω^(q+1) has slope q + 1, the dispersion order q plus one, shown beside each name",
+        ),
+        (Quantity::PhaseLag, XQuantity::PeriodRatio) => (
+            "Phase lag per step against Δt/T (x'' = −Kx)",
+            "the angle Ω − θ by which the principal pair turns short of the exact motion each step, signed \
+             (negative: it runs ahead); each name carries its dispersion slope q + 1",
         ),
         (Quantity::Damping, XQuantity::Omega) => (
             "Algorithmic damping ratio |ξ̄| = |ln ρ| / θ",
@@ -267,11 +289,20 @@ fn facts(names: &[String], computed: &[Computed], undamped_shown: bool) -> Vec<S
 
 /// The methods drawn when none are named: the seed methods against Ω, the
 /// structural-dynamics members against Δt/T.
-fn default_methods(x: XQuantity) -> Vec<Method> {
-    match x {
-        XQuantity::Omega => Method::seed(),
-        XQuantity::PeriodRatio => builtin_methods(&STRUCTURAL_MEMBERS),
+fn default_methods(quantity: Quantity, x: XQuantity) -> Vec<Method> {
+    match (quantity, x) {
+        (Quantity::PhaseLag, _) => Method::builtin(),
+        (_, XQuantity::Omega) => Method::seed(),
+        (_, XQuantity::PeriodRatio) => builtin_methods(&STRUCTURAL_MEMBERS),
     }
+}
+
+/// On the phase-lag chart, a curve's dispersion slope `q + 1` for the legend.
+fn slope_note(method: &Method, quantity: Quantity) -> String {
+    let slope = (quantity == Quantity::PhaseLag)
+        .then(|| dispersion(method).ok().and_then(|d| d.dispersion_order))
+        .flatten();
+    slope.map_or_else(String::new, |q| format!(" · slope {}", q + 1))
 }
 
 /// Ω per unit of the horizontal axis.
@@ -311,7 +342,7 @@ fn compute(
 }
 
 fn build(request: &Request, quantity: Quantity) -> Result<Plot, PlotError> {
-    let methods = request.methods_or(|| default_methods(request.x));
+    let methods = request.methods_or(|| default_methods(quantity, request.x));
     let layout = layout(quantity, request.x, request.omega_max);
     let hi = layout.x.1;
     let series = method_series(&methods);
@@ -323,6 +354,7 @@ fn build(request: &Request, quantity: Quantity) -> Result<Plot, PlotError> {
         .zip(&series)
         .map(|((m, (limit, points)), s)| Curve {
             label: m.name(),
+            note: slope_note(m, quantity),
             series: *s,
             points: points.clone(),
             limit: limit_along(*limit, 1.0 / omega_per_x(request.x)).filter(|x| *x < hi),
@@ -331,7 +363,7 @@ fn build(request: &Request, quantity: Quantity) -> Result<Plot, PlotError> {
     let (layers, legend) = curve_layers(&curves, Legend::titled("Method"));
     let (y_axis, extra, legend) = match quantity {
         Quantity::SpectralRadius => radius_axis(request, &methods, &series, &computed, hi, legend),
-        Quantity::PeriodError | Quantity::Damping => {
+        Quantity::PeriodError | Quantity::PhaseLag | Quantity::Damping => {
             let (axis, extra) = error_axis(quantity, layout.log_y, &computed);
             (axis, extra, legend)
         }
@@ -359,7 +391,11 @@ fn build(request: &Request, quantity: Quantity) -> Result<Plot, PlotError> {
         title: title.into(),
         caption,
         figure: Figure::single(title, panel).legend(legend),
-        size: (1000, 680),
+        size: if quantity == Quantity::PhaseLag {
+            (1120, 760)
+        } else {
+            (1000, 680)
+        },
     })
 }
 
@@ -372,6 +408,8 @@ fn value(method: &Method, omega: f64, quantity: Quantity, magnitude: bool) -> f6
     let v = match quantity {
         Quantity::SpectralRadius => Some(s.spectral_radius),
         Quantity::PeriodError => s.period_error,
+        // θ = Ω/(1 + period error) at δ = 0.
+        Quantity::PhaseLag => s.period_error.map(|e| omega - omega / (1.0 + e)),
         Quantity::Damping => s.damping_ratio,
     }
     .unwrap_or(f64::NAN);

@@ -49,6 +49,9 @@ pub(crate) const PAST_LIMIT_DASH: Dash = Dash::Dotted;
 pub(crate) struct Curve {
     /// Legend text.
     pub label: String,
+    /// Appended to the label in the legend, not where a twin names it
+    /// (`"  (slope 5)"`); empty for none.
+    pub note: String,
     /// Series index ([`method_series`]).
     pub series: usize,
     /// The points, in x order.
@@ -69,7 +72,7 @@ pub(crate) fn curve_layers(curves: &[Curve], legend: Legend) -> (Vec<Layer>, Leg
         let twin = twin.map(|t| &curves[t]);
         let (stroke, label) = twin_style(
             Stroke::series(c.series),
-            &c.label,
+            &format!("{}{}", c.label, c.note),
             twin.map(|t| t.label.as_str()),
         );
         let [inside, outside] = split_at_limit(&c.points, c.limit);

@@ -203,6 +203,15 @@ fn response_entries(options: &ReportOptions, base: &Request) -> Vec<Entry> {
         };
         entries.push(Entry::new(file, name, request));
     }
+    entries.push(Entry::new(
+        "phase-lag.svg",
+        "phase-lag",
+        Request {
+            methods: named_or(options, Method::builtin()),
+            omega_max: Some(options.omega_max.clamp(0.1, 3.0)),
+            ..base.clone()
+        },
+    ));
     let first_order: Vec<Method> = options
         .methods
         .iter()

@@ -355,3 +355,43 @@ fn a_second_order_form_has_no_complex_plane_region_and_says_what_to_draw() {
         err.0
     );
 }
+
+#[test]
+fn phase_lag_slopes_are_labelled_and_drawn() {
+    // On log–log axes a lag c·Ω^(q+1) is a line of slope q + 1: the ratio
+    // of two curves' pixel slopes is the ratio of their exponents whatever
+    // the axes' scales. Leapfrog lags as Ω³/24 (slope 3), RK4 as Ω⁵/120
+    // (slope 5), Yoshida's sixth order as Ω⁷ (slope 7).
+    let request = Request {
+        methods: methods(&["leapfrog", "rk4", "yoshida6"]),
+        ..Request::default()
+    };
+    let (plot, svg) = build("phase-lag", &request);
+    let legend = texts(&svg, "legend-label");
+    for label in ["leapfrog · slope 3", "rk4 · slope 5", "yoshida6 · slope 7"] {
+        assert!(legend.iter().any(|t| t == label), "{label} not in {legend:?}");
+    }
+    assert!(plot.caption.contains("slope q + 1"), "{}", plot.caption);
+    let reference = series_points(&svg, "leapfrog");
+    let (x_lo, x_hi) = reference
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
+    let window = (x_lo + 0.3 * (x_hi - x_lo), x_lo + 0.55 * (x_hi - x_lo));
+    let slope = |label: &str| {
+        let p: Vec<(f64, f64)> = series_points(&svg, label)
+            .into_iter()
+            .filter(|p| p.0 >= window.0 && p.0 <= window.1)
+            .collect();
+        let (a, b) = (p[0], p[p.len() - 1]);
+        (b.1 - a.1) / (b.0 - a.0)
+    };
+    let base = slope("leapfrog");
+    for (label, exponent) in [("rk4", 5.0), ("yoshida6", 7.0)] {
+        let ratio = slope(label) / base;
+        assert!(
+            (ratio - exponent / 3.0).abs() < 0.05 * exponent / 3.0,
+            "{label}: drawn slope ratio {ratio} against {}",
+            exponent / 3.0
+        );
+    }
+}

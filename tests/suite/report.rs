@@ -48,6 +48,7 @@ fn every_svg_is_xml_with_axis_titles_and_readable_text() {
             "damping-decay.svg" => &["δ = Δt·D", "r(δ)"],
             "period-error.svg" => &["Ω = Δt·√K", "|T̄/T − 1|"],
             "damping-ratio.svg" => &["Ω = Δt·√K", "|ξ̄| = |ln ρ| / θ"],
+            "phase-lag.svg" => &["Ω = Δt·√K", "|Ω − θ|  (radians per step)"],
             "phase-space-area.svg" => &["x", "v"],
             f if f.starts_with("energy-drift") => &["t / T (periods)", "|E − E₀| / E₀"],
             "first-order-stability.svg" => &["Re z = Re Δt·λ", "Im z"],
