@@ -111,3 +111,16 @@ fn overdamped_motion_recommends_a_monotone_method_over_the_trapezoidal_rule() {
         assert!(rank(&advice, name) > rank(&advice, "trapezoidal"));
     }
 }
+
+#[test]
+fn the_exact_motion_oscillates_below_critical_damping_only() {
+    // x'' = −Kx − Dx' oscillates when D² < 4K: δ < 2Ω, on both sides of
+    // the critical line at small, unit and large Ω.
+    let methods: Vec<Method> = vec!["rk4".parse().unwrap()];
+    for omega in [0.1, 1.0, 3.0] {
+        for (factor, oscillates) in [(1.99, true), (2.01, false)] {
+            let a = advise(&methods, omega, factor * omega, DEFAULT_TOLERANCE);
+            assert_eq!(a.exact_oscillates, oscillates, "Ω = {omega}, δ = {factor}Ω");
+        }
+    }
+}
