@@ -15,7 +15,7 @@
 use std::sync::Arc;
 
 use super::{
-    Alpha, Method, Newmark, SpecError, Splitting, Tableau, WilsonTheta, read_splitting,
+    Alpha, Method, Newmark, Nystrom, SpecError, Splitting, Tableau, WilsonTheta, read_splitting,
     read_tableau,
 };
 
@@ -366,6 +366,13 @@ pub const CATALOGUE: &[Entry] = &[
         |_| Method::Splitting(Arc::new(Splitting::blanes_moan_srkn6b())),
         false,
         "Blanes and Moan 2002, J. Comput. Appl. Math. 142, Table 3",
+    ),
+    single(
+        "nystrom4",
+        "nystrom",
+        |_| Method::Nystrom(Arc::new(Nystrom::classical4())),
+        false,
+        "Nyström 1925, Acta Soc. Sci. Fenn. 50; Hairer, Nørsett and Wanner, Solving ODEs I, §II.14",
     ),
     single(
         "dopri5",

@@ -22,6 +22,7 @@ mod implicit;
 mod multistep;
 mod newmark;
 mod newton;
+mod nystrom;
 mod runge_kutta;
 mod splitting;
 mod symplectic;
@@ -42,6 +43,7 @@ pub use implicit::{BackwardEuler, Trapezoidal};
 pub use multistep::{Bdf2, Stormer};
 pub use newmark::Newmark;
 pub use newton::{MAX_NEWTON_ITERATIONS, NEWTON_RELATIVE_TOLERANCE};
+pub use nystrom::Nystrom;
 pub use runge_kutta::{
     BS3, DOPRI5, Embedded, ExplicitRk, FORWARD_EULER, RK3, RK4, Structure, Tableau,
 };
@@ -383,6 +385,8 @@ pub enum Method {
     Tableau(Arc<Tableau>),
     /// A splitting method by its coefficients ([`Splitting`]).
     Splitting(Arc<Splitting>),
+    /// A Runge–Kutta–Nyström method by its coefficients ([`Nystrom`]).
+    Nystrom(Arc<Nystrom>),
 }
 
 /// Runs `$body` with `$m` bound to the family value behind a [`Method`].
@@ -448,6 +452,10 @@ macro_rules! with_method {
             }
             Method::Splitting(s) => {
                 let $m: &Splitting = s;
+                $body
+            }
+            Method::Nystrom(n) => {
+                let $m: &Nystrom = n;
                 $body
             }
         }

@@ -474,6 +474,7 @@ fn methods_lists_every_builtin_name() {
             "yoshida6",
             "pefrl",
             "blanes-moan-srkn6b",
+            "nystrom4",
             "dopri5",
             "bs3",
         ]

@@ -89,10 +89,10 @@ fn oscillator_just_inside_stays_bounded_and_just_outside_grows_as_rho_n() {
         tested += 1;
     }
     assert_eq!(
-        tested, 18,
+        tested, 19,
         "rk3, rk4, symplectic-euler, leapfrog, central-difference, linear-acceleration, fox-goodwin, \
          velocity-verlet, position-verlet, symplectic-euler-b, stormer-verlet, forest-ruth, yoshida4, \
-         yoshida6, pefrl, blanes-moan-srkn6b, dopri5, bs3"
+         yoshida6, pefrl, blanes-moan-srkn6b, nystrom4, dopri5, bs3"
     );
 }
 
@@ -163,10 +163,10 @@ fn damping_just_inside_decays_and_just_outside_grows() {
         }
     }
     assert_eq!(
-        tested, 16,
+        tested, 17,
         "forward-euler, rk3, rk4, symplectic-euler, leapfrog, velocity-verlet, position-verlet, \
          symplectic-euler-b, stormer-verlet, forest-ruth, yoshida4, yoshida6, pefrl, \
-         blanes-moan-srkn6b, dopri5, bs3"
+         blanes-moan-srkn6b, nystrom4, dopri5, bs3"
     );
 }
 

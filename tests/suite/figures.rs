@@ -369,7 +369,10 @@ fn phase_lag_slopes_are_labelled_and_drawn() {
     let (plot, svg) = build("phase-lag", &request);
     let legend = texts(&svg, "legend-label");
     for label in ["leapfrog · slope 3", "rk4 · slope 5", "yoshida6 · slope 7"] {
-        assert!(legend.iter().any(|t| t == label), "{label} not in {legend:?}");
+        assert!(
+            legend.iter().any(|t| t == label),
+            "{label} not in {legend:?}"
+        );
     }
     assert!(plot.caption.contains("slope q + 1"), "{}", plot.caption);
     let reference = series_points(&svg, "leapfrog");

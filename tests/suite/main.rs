@@ -25,6 +25,7 @@ mod formats;
 mod interior;
 mod large_omega;
 mod limits;
+mod nystrom;
 mod paths_and_families;
 mod pendulum;
 mod png;

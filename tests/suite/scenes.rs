@@ -181,7 +181,7 @@ fn oscillator_just_inside_bounded_just_outside_diverges() {
         tested += 1;
     }
     // The notes' seven, the nine explicit splittings and compositions, the two embedded pairs.
-    assert_eq!(tested, 18);
+    assert_eq!(tested, 19);
 }
 
 #[test]

@@ -1,0 +1,161 @@
+//! Runge–Kutta–Nyström methods, written for the second-order equation
+//! `x'' = a(x, v, t)` itself (Hairer, Nørsett and Wanner, *Solving ODEs I*,
+//! §II.14). An explicit `s`-stage method in the general form is
+//!
+//! ```text
+//! Xᵢ = x + cᵢ·Δt·v + Δt²·Σⱼ āᵢⱼ·kⱼ,   Vᵢ = v + Δt·Σⱼ aᵢⱼ·kⱼ,   kᵢ = a(Xᵢ, Vᵢ, t + cᵢΔt)
+//! x₊ = x + Δt·v + Δt²·Σᵢ b̄ᵢ·kᵢ,        v₊ = v + Δt·Σᵢ bᵢ·kᵢ
+//! ```
+//!
+//! with `ā`, `a` strictly lower triangular. For a velocity-free force the
+//! stage velocities are never read, and a stage whose `cᵢ` and row of `ā`
+//! repeat an earlier one's is that stage: its force is not evaluated again.
+//! That is how the classical fourth-order method takes four evaluations with
+//! a velocity-dependent force and three without (the special form for
+//! `x'' = a(x)`).
+
+use super::{Integrator, MethodInfo, Solve, State};
+use crate::model::{Force, StepError, Vector};
+
+/// An explicit Runge–Kutta–Nyström method in the general form (module docs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Nystrom {
+    /// Spec name.
+    pub name: String,
+    /// One line.
+    pub description: String,
+    /// Order of accuracy, in the general form.
+    pub order: Option<u32>,
+    /// Nodes `cᵢ`.
+    pub c: Vec<f64>,
+    /// Position coefficients `āᵢⱼ` (row `i` has `i` entries).
+    pub a_bar: Vec<Vec<f64>>,
+    /// Velocity coefficients `aᵢⱼ` (row `i` has `i` entries).
+    pub a: Vec<Vec<f64>>,
+    /// Position weights `b̄ᵢ`.
+    pub b_bar: Vec<f64>,
+    /// Velocity weights `bᵢ`.
+    pub b: Vec<f64>,
+    /// For each stage, an earlier stage with the same `cᵢ` and row of `ā`:
+    /// the same force on a velocity-free problem.
+    same_position: Vec<Option<usize>>,
+}
+
+impl Nystrom {
+    /// A method from its coefficients; rows of `a_bar` and `a` may be given
+    /// shorter than `i` (the rest is 0).
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "the five coefficient arrays of the method's definition, each named as in the literature"
+    )]
+    pub fn new(
+        name: &str,
+        description: &str,
+        order: Option<u32>,
+        c: Vec<f64>,
+        a_bar: Vec<Vec<f64>>,
+        a: Vec<Vec<f64>>,
+        b_bar: Vec<f64>,
+        b: Vec<f64>,
+    ) -> Self {
+        let padded = |rows: Vec<Vec<f64>>| -> Vec<Vec<f64>> {
+            rows.into_iter()
+                .enumerate()
+                .map(|(i, mut row)| {
+                    row.resize(i, 0.0);
+                    row
+                })
+                .collect()
+        };
+        let (a_bar, a) = (padded(a_bar), padded(a));
+        let same_position = (0..c.len())
+            .map(|i| {
+                (0..i).find(|&j| {
+                    c[j] == c[i]
+                        && a_bar[i][j..].iter().all(|x| *x == 0.0)
+                        && a_bar[i][..j] == a_bar[j][..]
+                })
+            })
+            .collect();
+        Nystrom {
+            name: name.into(),
+            description: description.into(),
+            order,
+            c,
+            a_bar,
+            a,
+            b_bar,
+            b,
+            same_position,
+        }
+    }
+
+    /// Nyström's classical fourth-order method (1925), the general form of
+    /// Kreyszig's and Hairer–Nørsett–Wanner's §II.14:
+    /// `c = (0, ½, ½, 1)`, `ā₂₁ = ā₃₁ = ⅛`, `ā₄₃ = ½`, `a₂₁ = a₃₂ = ½`,
+    /// `a₄₃ = 1`, `b̄ = (⅙, ⅙, ⅙, 0)`, `b = (⅙, ⅓, ⅓, ⅙)`. Its second and
+    /// third stages share a position, so on `x'' = a(x)` it is the
+    /// three-stage special method `c = (0, ½, 1)`, `b̄ = (⅙, ⅓, 0)`,
+    /// `b = (⅙, ⅔, ⅙)`: on `a = −ω²x`, `tr G = 2 − H² + H⁴/12` and
+    /// `det G = 1 − H⁶/288`.
+    pub fn classical4() -> Self {
+        let sixth = 1.0 / 6.0;
+        Self::new(
+            "nystrom4",
+            "Nyström's classical fourth-order RKN method for x'' = a(x, v): three evaluations per step on a velocity-free force, four otherwise",
+            Some(4),
+            vec![0.0, 0.5, 0.5, 1.0],
+            vec![vec![], vec![0.125], vec![0.125, 0.0], vec![0.0, 0.0, 0.5]],
+            vec![vec![], vec![0.5], vec![0.0, 0.5], vec![0.0, 0.0, 1.0]],
+            vec![sixth, sixth, sixth, 0.0],
+            vec![sixth, 2.0 * sixth, 2.0 * sixth, sixth],
+        )
+    }
+}
+
+impl Integrator for Nystrom {
+    fn info(&self) -> MethodInfo {
+        MethodInfo {
+            name: self.name.clone(),
+            family: "nystrom",
+            solve: Solve::Explicit,
+            symplectic: false,
+            order: self.order,
+            description: self.description.clone(),
+        }
+    }
+
+    #[inline(always)]
+    fn step<V: Vector, F: Force<V>>(
+        &self,
+        force: &F,
+        state: &mut State<V>,
+        dt: f64,
+    ) -> Result<(), StepError> {
+        let velocity_free = force.is_velocity_free();
+        let mut k: Vec<V> = Vec::with_capacity(self.c.len());
+        for (i, &c) in self.c.iter().enumerate() {
+            if velocity_free && let Some(j) = self.same_position[i] {
+                let again = k[j].clone();
+                k.push(again);
+                continue;
+            }
+            let mut x = state.x.clone();
+            x.axpy(c * dt, &state.v);
+            let mut v = state.v.clone();
+            for (j, kj) in k.iter().enumerate() {
+                x.axpy(self.a_bar[i][j] * dt * dt, kj);
+                v.axpy(self.a[i][j] * dt, kj);
+            }
+            k.push(force.accel(&x, &v, state.t + c * dt));
+        }
+        let v0 = state.v.clone();
+        state.x.axpy(dt, &v0);
+        for (i, ki) in k.iter().enumerate() {
+            state.x.axpy(self.b_bar[i] * dt * dt, ki);
+            state.v.axpy(self.b[i] * dt, ki);
+        }
+        state.t += dt;
+        Ok(())
+    }
+}
