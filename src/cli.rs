@@ -26,8 +26,9 @@ pub enum Command {
     /// Parameterised families take spec strings: newmark:beta=B,gamma=G,
     /// generalized-alpha:rho=R (R in [0, 1]), hht-alpha:alpha=A and
     /// wbz-alpha:alpha=A (A in [-1/3, 0]), wilson-theta:theta=T (T ≥ 1).
-    /// Methods from files: rk:FILE.toml (a Butcher tableau) and
-    /// partitioned:FILE.toml (drift and kick coefficients); see examples/methods/.
+    /// Methods from files: rk:FILE.toml (a Butcher tableau),
+    /// partitioned:FILE.toml (drift and kick coefficients) and rkn:FILE.toml
+    /// (an explicit Runge–Kutta–Nyström method); see examples/methods/.
     ///
     /// With a velocity-dependent force the explicit splittings (symplectic
     /// Euler, velocity and position Verlet, Forest–Ruth, Yoshida) evaluate a
@@ -158,7 +159,8 @@ pub struct MethodsArgs {
 #[derive(Debug, Args)]
 pub struct EigArgs {
     /// Method spec: a name from `steplab methods`, a family member such as
-    /// hht-alpha:alpha=-0.1, or a file method rk:FILE.toml / partitioned:FILE.toml.
+    /// hht-alpha:alpha=-0.1, or a file method rk:FILE.toml / partitioned:FILE.toml /
+    /// rkn:FILE.toml.
     #[arg(long, short, value_name = "M", value_parser = parse_method)]
     pub method: Method,
     /// Ω = Δt·√K, from 0 to 1e8 (past 1e8 every method is at its Ω → ∞ limit).

@@ -234,6 +234,9 @@ pub enum StepError {
     NoJacobian,
     /// The step produced a non-finite state (overflow) from a finite one.
     Overflow,
+    /// The method is written for `x'' = a(x)` only (a special-form
+    /// Runge–Kutta–Nyström method) and the force depends on velocity.
+    VelocityDependent,
 }
 
 impl fmt::Display for StepError {
@@ -251,13 +254,17 @@ impl fmt::Display for StepError {
                 "the force model gives no Jacobian matrices, which a fully implicit tableau needs"
             ),
             StepError::Overflow => write!(f, "the step overflows (a state entry is not finite)"),
+            StepError::VelocityDependent => write!(
+                f,
+                "the method is a special-form RKN method for x'' = a(x) and the force depends on velocity (give its file an 'a' matrix for the stage velocities)"
+            ),
         }
     }
 }
 
 impl StepError {
     /// A short name for tables and CSV: `singular`, `no-convergence`,
-    /// `no-jacobian` or `overflow`.
+    /// `no-jacobian`, `overflow` or `velocity-dependent`.
     ///
     /// ```
     /// use steplab::model::StepError;
@@ -270,6 +277,7 @@ impl StepError {
             StepError::NoConvergence { .. } => "no-convergence",
             StepError::NoJacobian => "no-jacobian",
             StepError::Overflow => "overflow",
+            StepError::VelocityDependent => "velocity-dependent",
         }
     }
 }

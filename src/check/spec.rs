@@ -93,8 +93,9 @@ fn line_of(text: &str, offset: usize) -> usize {
 /// A method named in a spec: a file method's path is taken relative to the
 /// spec's folder when it is relative and exists there.
 fn method_in_spec(spec: &str, file: &str) -> String {
-    for prefix in ["rk:", "partitioned:"] {
-        if let Some(path) = spec.strip_prefix(prefix) {
+    for kind in crate::method::catalogue::FILE_KINDS {
+        let prefix = format!("{}:", kind.prefix);
+        if let Some(path) = spec.strip_prefix(&prefix) {
             let path = std::path::Path::new(path.trim());
             if let Some(dir) = std::path::Path::new(file).parent()
                 && path.is_relative()

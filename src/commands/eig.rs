@@ -3,6 +3,7 @@
 use std::io::Write;
 
 use crate::analysis::{Dispersion, Eigenvalue, Spectrum, dispersion, spectrum};
+use crate::model::StepError;
 use serde::Serialize;
 
 use super::Failure;
@@ -117,8 +118,12 @@ impl Tabular for Eig {
 
 pub fn run(a: EigArgs, out: &mut impl Write) -> Result<(), Failure> {
     let s = spectrum(&a.method, a.omega, a.delta).map_err(|e| {
+        let advice = match e {
+            StepError::VelocityDependent => "give --delta 0",
+            _ => "give a smaller --omega or --delta",
+        };
         Failure::input(format!(
-            "{} cannot step at Ω = {}, δ = {}: {e} (give a smaller --omega or --delta)",
+            "{} cannot step at Ω = {}, δ = {}: {e} ({advice})",
             a.method,
             num(a.omega),
             num(a.delta)

@@ -5,12 +5,14 @@ use std::io::Write;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::analysis::{LimitOptions, Limits, SpringDamper, StepLimits, limits, step_limits};
+use crate::analysis::{
+    LimitOptions, Limits, SpringDamper, StepLimits, amplification_matrix, limits, step_limits,
+};
 use crate::method::Method;
 
 use super::{Failure, all_if_empty};
 use crate::cli::LimitsArgs;
-use crate::export::{self, Cell, Table, Tabular, num};
+use crate::export::{self, Cell, Table, Tabular, exact, num};
 
 /// A method's limits, and as time steps when an oscillator is given.
 #[derive(Serialize)]
@@ -95,6 +97,22 @@ impl Tabular for LimitTable {
     }
 }
 
+/// A limit is searched from the first point of its scan; where the step
+/// fails there (a special-form RKN method under damping), no limit along
+/// that axis exists to report, and 0 ("unstable for every Δt") would be wrong.
+fn searchable(method: &Method, options: &LimitOptions) -> Result<(), Failure> {
+    let start = options.ladder_start;
+    for (omega, delta, axis) in [(start, 0.0, "Ω"), (0.0, start, "δ")] {
+        if let Err(e) = amplification_matrix(method, omega, delta) {
+            return Err(Failure::input(format!(
+                "{method}: no limit in {axis} can be searched: at {axis} = {} the step fails: {e}",
+                exact(start)
+            )));
+        }
+    }
+    Ok(())
+}
+
 pub fn run(a: LimitsArgs, out: &mut impl Write) -> Result<(), Failure> {
     let options = LimitOptions {
         max: a.max,
@@ -106,6 +124,10 @@ pub fn run(a: LimitsArgs, out: &mut impl Write) -> Result<(), Failure> {
         d: a.d.unwrap_or(0.0),
         mass: a.mass.unwrap_or(1.0),
     });
-    let table = LimitTable::of(&all_if_empty(a.method), &options, oscillator);
+    let methods = all_if_empty(a.method);
+    for m in &methods {
+        searchable(m, &options)?;
+    }
+    let table = LimitTable::of(&methods, &options, oscillator);
     Ok(export::write(&table, a.format, out)?)
 }

@@ -15,8 +15,8 @@
 use std::sync::Arc;
 
 use super::{
-    Alpha, Method, Newmark, Nystrom, SpecError, Splitting, Tableau, WilsonTheta, read_splitting,
-    read_tableau,
+    Alpha, Method, Newmark, Nystrom, SpecError, Splitting, Tableau, WilsonTheta, read_nystrom,
+    read_splitting, read_tableau,
 };
 
 /// A family parameter: its key, range, default member and default sweep.
@@ -411,6 +411,11 @@ pub const FILE_KINDS: &[FileKind] = &[
         prefix: "partitioned",
         holds: "a splitting (drift and kick coefficients)",
         read: |path| read_splitting(path).map(|s| Method::Splitting(Arc::new(s))),
+    },
+    FileKind {
+        prefix: "rkn",
+        holds: "an explicit Runge–Kutta–Nyström method (c, a_bar, b_bar, b; optional a for stage velocities)",
+        read: |path| read_nystrom(path).map(|n| Method::Nystrom(Arc::new(n))),
     },
 ];
 

@@ -1,5 +1,6 @@
-//! Methods defined in TOML files: `rk:FILE.toml` (a Butcher tableau) and
-//! `partitioned:FILE.toml` (a splitting's drift and kick coefficients).
+//! Methods defined in TOML files: `rk:FILE.toml` (a Butcher tableau),
+//! `partitioned:FILE.toml` (a splitting's drift and kick coefficients) and
+//! `rkn:FILE.toml` (an explicit Runge–Kutta–Nyström method).
 //! Numbers may be written as TOML numbers or as fraction strings (`"1/6"`).
 //!
 //! ```toml
@@ -20,16 +21,33 @@
 //! kick  = [1.351207191959658, -1.702414383919315, 1.351207191959658, 0]
 //! ```
 //!
+//! ```toml
+//! # rkn:nystrom4.toml — Nyström's method in its special form for x'' = a(x)
+//! order = 4                  # optional; checked against the Nyström trees
+//! c     = [0, "1/2", 1]
+//! a_bar = [[0, 0, 0], ["1/8", 0, 0], [0, "1/2", 0]]   # strictly lower: explicit
+//! b_bar = ["1/6", "1/3", 0]
+//! b     = ["1/6", "2/3", "1/6"]
+//! # a = [[0, 0, 0], ["1/2", 0, 0], [0, 1, 0]]  # optional: stage velocities
+//! ```
+//!
+//! An RKN file without `a` is the special form: it refuses a velocity-dependent
+//! force (a step error that names the key) rather than guess stage
+//! velocities. With `a` (rows summing to `c`) it is the general form.
+//!
 //! Every order is the one the order conditions give ([`super::trees`]: the
-//! rooted trees of a tableau, the Nyström trees of a splitting on
-//! `x'' = a(x)`), up to [`MAX_ORDER`]: a declared order must be it, and
-//! without the key it is what the method reports.
+//! rooted trees of a tableau, the Nyström trees of a splitting or an RKN
+//! method on `x'' = a(x)`), up to [`MAX_ORDER`]: a declared order must be
+//! it, and without the key it is what the method reports. An RKN method's
+//! order with a velocity-dependent force is not checked by trees (observe it
+//! with `converge --scene damped`).
 
 use crate::input::exact;
 use toml::Value;
 
+use super::nystrom::Nystrom;
 use super::splitting::{self, Splitting};
-use super::trees::{self, ButcherTableau, COEFFICIENT_PRECISION, MAX_ORDER};
+use super::trees::{self, ButcherTableau, COEFFICIENT_PRECISION, MAX_ORDER, NystromTableau};
 use super::{SpecError, Tableau, parse_value};
 
 type Table = toml::map::Map<String, Value>;
@@ -148,44 +166,54 @@ pub fn read_tableau(path: &str) -> Result<Tableau, SpecError> {
 
 /// The tableau's `a`: `s` rows of `s` numbers each.
 fn stage_matrix(path: &str, table: &Table, s: usize) -> Result<Vec<Vec<f64>>, SpecError> {
-    let rows = match table.get("a") {
+    matrix(path, table, "a", s)?.ok_or_else(|| SpecError(format!("{path}: key 'a' is missing")))
+}
+
+/// The matrix under `key`, where given: `s` rows of `s` numbers each.
+fn matrix(
+    path: &str,
+    table: &Table,
+    key: &str,
+    s: usize,
+) -> Result<Option<Vec<Vec<f64>>>, SpecError> {
+    let rows = match table.get(key) {
         Some(Value::Array(rows)) => rows,
         Some(_) => {
             return Err(SpecError(format!(
-                "{path}: key 'a' must be a list of {s} rows, e.g. a = [[0, 0], [\"1/2\", 0]]"
+                "{path}: key '{key}' must be a list of {s} rows, e.g. {key} = [[0, 0], [\"1/2\", 0]]"
             )));
         }
-        None => return Err(SpecError(format!("{path}: key 'a' is missing"))),
+        None => return Ok(None),
     };
     if rows.len() != s {
         return Err(SpecError(format!(
-            "{path}: key 'a' has {} rows but 'b' has {s} weights: a must be {s}×{s}",
+            "{path}: key '{key}' has {} rows but 'b' has {s} weights: {key} must be {s}×{s}",
             rows.len()
         )));
     }
-    let mut a = Vec::with_capacity(s);
+    let mut m = Vec::with_capacity(s);
     for (i, row) in rows.iter().enumerate() {
         let Value::Array(row) = row else {
             return Err(SpecError(format!(
-                "{path}: key 'a': row {} is not a list",
+                "{path}: key '{key}': row {} is not a list",
                 i + 1
             )));
         };
         if row.len() != s {
             return Err(SpecError(format!(
-                "{path}: key 'a': row {} has {} entries, expected {s} (a must be {s}×{s})",
+                "{path}: key '{key}': row {} has {} entries, expected {s} ({key} must be {s}×{s})",
                 i + 1,
                 row.len()
             )));
         }
-        a.push(
+        m.push(
             row.iter()
                 .enumerate()
-                .map(|(j, v)| number(path, &format!("a[{}][{}]", i + 1, j + 1), v))
+                .map(|(j, v)| number(path, &format!("{key}[{}][{}]", i + 1, j + 1), v))
                 .collect::<Result<Vec<_>, _>>()?,
         );
     }
-    Ok(a)
+    Ok(Some(m))
 }
 
 /// The tableau's nodes `c`: one per row of `a`, each its row's sum.
@@ -345,4 +373,126 @@ pub fn read_splitting(path: &str) -> Result<Splitting, SpecError> {
         drift,
         kick,
     })
+}
+
+/// Reads a Runge–Kutta–Nyström method (see the module docs).
+pub fn read_nystrom(path: &str) -> Result<Nystrom, SpecError> {
+    parse_nystrom(&read(path, "RKN method")?, path)
+}
+
+/// Refuses a matrix with an entry on or above the diagonal: explicit only.
+fn strictly_lower(path: &str, key: &str, m: &[Vec<f64>]) -> Result<(), SpecError> {
+    for (i, row) in m.iter().enumerate() {
+        if let Some(j) = (i..row.len()).find(|&j| row[j] != 0.0) {
+            return Err(SpecError(format!(
+                "{path}: key '{key}': {key}[{}][{}] = {} is on or above the diagonal: only explicit RKN methods are supported (every entry with j ≥ i must be 0)",
+                i + 1,
+                j + 1,
+                exact(row[j])
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// [`read_nystrom`] on the text of a file (`path` names it in messages and the default name).
+pub fn parse_nystrom(text: &str, path: &str) -> Result<Nystrom, SpecError> {
+    let table = parse(text, path)?;
+    let (name, declared) = name_and_order(
+        path,
+        &table,
+        "rkn",
+        &[
+            "name",
+            "order",
+            "description",
+            "c",
+            "a_bar",
+            "a",
+            "b_bar",
+            "b",
+        ],
+    )?;
+    let b = required(path, &table, "b")?;
+    let s = b.len();
+    if s == 0 {
+        return Err(SpecError(format!(
+            "{path}: key 'b' is empty: a method needs at least one stage"
+        )));
+    }
+    let a_bar = matrix(path, &table, "a_bar", s)?
+        .ok_or_else(|| SpecError(format!("{path}: key 'a_bar' is missing")))?;
+    strictly_lower(path, "a_bar", &a_bar)?;
+    let a = matrix(path, &table, "a", s)?;
+    let c = required(path, &table, "c")?;
+    let b_bar = required(path, &table, "b_bar")?;
+    for (key, list) in [("c", &c), ("b_bar", &b_bar)] {
+        if list.len() != s {
+            return Err(SpecError(format!(
+                "{path}: key '{key}' has {} entries but 'b' has {s} weights",
+                list.len()
+            )));
+        }
+    }
+    if let Some(a) = &a {
+        strictly_lower(path, "a", a)?;
+        for (i, row) in a.iter().enumerate() {
+            if !trees::row_sum_agrees(row, c[i]) {
+                return Err(SpecError(format!(
+                    "{path}: key 'a': row {} sums to {} but c[{}] = {}: the stage velocities must be consistent (row sums equal to c)",
+                    i + 1,
+                    exact(row.iter().sum::<f64>()),
+                    i + 1,
+                    exact(c[i])
+                )));
+            }
+        }
+    }
+    let conditions = NystromTableau::new(&c, &a_bar, &b_bar, &b)
+        .map_err(|e| SpecError(format!("{path}: {e}")))?;
+    let satisfied = conditions.orders().method();
+    if satisfied == 0 {
+        return Err(SpecError(format!(
+            "{path}: keys 'b_bar', 'b': the weights sum to {} and {}, not 1/2 and 1: the method would not be consistent",
+            exact(b_bar.iter().sum::<f64>()),
+            exact(b.iter().sum::<f64>())
+        )));
+    }
+    check_order(
+        path,
+        "order",
+        declared,
+        satisfied,
+        "on x'' = a(x) the method satisfies",
+    )?;
+    let description = match table.get("description") {
+        Some(Value::String(d)) => d.clone(),
+        _ => format!(
+            "Runge–Kutta–Nyström method from {path} ({})",
+            if a.is_some() {
+                "general form"
+            } else {
+                "special form, velocity-free forces only"
+            }
+        ),
+    };
+    let strict = |m: Vec<Vec<f64>>| -> Vec<Vec<f64>> {
+        m.into_iter()
+            .enumerate()
+            .map(|(i, mut row)| {
+                row.truncate(i);
+                row
+            })
+            .collect()
+    };
+    Ok(Nystrom::new(
+        &name,
+        &description,
+        Some(satisfied),
+        c,
+        strict(a_bar),
+        a.map(strict),
+        b_bar,
+        b,
+    ))
 }

@@ -38,7 +38,7 @@ use serde::Serialize;
 pub use alpha::{Alpha, AlphaKind};
 pub use bathe::Bathe;
 pub use catalogue::{CATALOGUE, Entry, Parameter, parse_value};
-pub use file::{parse_tableau, read_splitting, read_tableau};
+pub use file::{parse_nystrom, parse_tableau, read_nystrom, read_splitting, read_tableau};
 pub use implicit::{BackwardEuler, Trapezoidal};
 pub use multistep::{Bdf2, Stormer};
 pub use newmark::Newmark;
@@ -333,7 +333,7 @@ pub trait Integrator: Sync {
     }
 }
 
-/// A method: built in, or read from a file (`rk:FILE.toml`, `partitioned:FILE.toml`).
+/// A method: built in, or read from a file (`rk:FILE.toml`, `partitioned:FILE.toml`, `rkn:FILE.toml`).
 ///
 /// Cheap to clone (file methods are shared). Parsed from a spec string
 /// ([`catalogue::parse`]); an [`Integrator`] like any other.

@@ -7,7 +7,10 @@
 //! x₊ = x + Δt·v + Δt²·Σᵢ b̄ᵢ·kᵢ,        v₊ = v + Δt·Σᵢ bᵢ·kᵢ
 //! ```
 //!
-//! with `ā`, `a` strictly lower triangular. For a velocity-free force the
+//! with `ā`, `a` strictly lower triangular. A method without `a` is the
+//! special form for `x'' = a(x)`: it refuses a velocity-dependent force
+//! ([`StepError::VelocityDependent`]) rather than guess stage velocities.
+//! For a velocity-free force the
 //! stage velocities are never read, and a stage whose `cᵢ` and row of `ā`
 //! repeat an earlier one's is that stage: its force is not evaluated again.
 //! That is how the classical fourth-order method takes four evaluations with
@@ -30,8 +33,9 @@ pub struct Nystrom {
     pub c: Vec<f64>,
     /// Position coefficients `āᵢⱼ` (row `i` has `i` entries).
     pub a_bar: Vec<Vec<f64>>,
-    /// Velocity coefficients `aᵢⱼ` (row `i` has `i` entries).
-    pub a: Vec<Vec<f64>>,
+    /// Velocity coefficients `aᵢⱼ` (row `i` has `i` entries); `None`: the
+    /// special form, for velocity-free forces only.
+    pub a: Option<Vec<Vec<f64>>>,
     /// Position weights `b̄ᵢ`.
     pub b_bar: Vec<f64>,
     /// Velocity weights `bᵢ`.
@@ -54,7 +58,7 @@ impl Nystrom {
         order: Option<u32>,
         c: Vec<f64>,
         a_bar: Vec<Vec<f64>>,
-        a: Vec<Vec<f64>>,
+        a: Option<Vec<Vec<f64>>>,
         b_bar: Vec<f64>,
         b: Vec<f64>,
     ) -> Self {
@@ -67,7 +71,7 @@ impl Nystrom {
                 })
                 .collect()
         };
-        let (a_bar, a) = (padded(a_bar), padded(a));
+        let (a_bar, a) = (padded(a_bar), a.map(padded));
         let same_position = (0..c.len())
             .map(|i| {
                 (0..i).find(|&j| {
@@ -106,10 +110,30 @@ impl Nystrom {
             Some(4),
             vec![0.0, 0.5, 0.5, 1.0],
             vec![vec![], vec![0.125], vec![0.125, 0.0], vec![0.0, 0.0, 0.5]],
-            vec![vec![], vec![0.5], vec![0.0, 0.5], vec![0.0, 0.0, 1.0]],
+            Some(vec![vec![], vec![0.5], vec![0.0, 0.5], vec![0.0, 0.0, 1.0]]),
             vec![sixth, sixth, sixth, 0.0],
             vec![sixth, 2.0 * sixth, 2.0 * sixth, sixth],
         )
+    }
+}
+
+impl Nystrom {
+    /// Suris' conditions (Hairer, Lubich and Wanner, *Geometric Numerical
+    /// Integration*, Theorem VI.4.1) on `x'' = a(x)`: `b̄ᵢ = bᵢ(1 − cᵢ)` and
+    /// `bᵢ(b̄ⱼ − āᵢⱼ) = bⱼ(b̄ᵢ − āⱼᵢ)` for all `i, j`, to round-off.
+    pub fn is_symplectic(&self) -> bool {
+        let close = |x: f64, y: f64| (x - y).abs() <= 1e-14 * (1.0 + x.abs().max(y.abs()));
+        let s = self.b.len();
+        let bar = |i: usize, j: usize| if j < i { self.a_bar[i][j] } else { 0.0 };
+        (0..s).all(|i| close(self.b_bar[i], self.b[i] * (1.0 - self.c[i])))
+            && (0..s).all(|i| {
+                (0..s).all(|j| {
+                    close(
+                        self.b[i] * (self.b_bar[j] - bar(i, j)),
+                        self.b[j] * (self.b_bar[i] - bar(j, i)),
+                    )
+                })
+            })
     }
 }
 
@@ -119,7 +143,7 @@ impl Integrator for Nystrom {
             name: self.name.clone(),
             family: "nystrom",
             solve: Solve::Explicit,
-            symplectic: false,
+            symplectic: self.is_symplectic(),
             order: self.order,
             description: self.description.clone(),
         }
@@ -133,6 +157,9 @@ impl Integrator for Nystrom {
         dt: f64,
     ) -> Result<(), StepError> {
         let velocity_free = force.is_velocity_free();
+        if self.a.is_none() && !velocity_free {
+            return Err(StepError::VelocityDependent);
+        }
         let mut k: Vec<V> = Vec::with_capacity(self.c.len());
         for (i, &c) in self.c.iter().enumerate() {
             if velocity_free && let Some(j) = self.same_position[i] {
@@ -145,7 +172,9 @@ impl Integrator for Nystrom {
             let mut v = state.v.clone();
             for (j, kj) in k.iter().enumerate() {
                 x.axpy(self.a_bar[i][j] * dt * dt, kj);
-                v.axpy(self.a[i][j] * dt, kj);
+                if let Some(a) = &self.a {
+                    v.axpy(a[i][j] * dt, kj);
+                }
             }
             k.push(force.accel(&x, &v, state.t + c * dt));
         }

@@ -116,3 +116,104 @@ fn fourth_order_in_the_general_form_and_on_the_orbit() {
     let o = check(&m, &[Expect::NonlinearOrder(5.0)], &CheckOptions::default());
     assert!(!o[0].pass, "{o:?}");
 }
+
+/// The special form of nystrom4 as a file, with `extra` lines appended.
+fn special_form(extra: &str) -> String {
+    format!(
+        "c = [0, \"1/2\", 1]\na_bar = [[0, 0, 0], [\"1/8\", 0, 0], [0, \"1/2\", 0]]\n\
+         b_bar = [\"1/6\", \"1/3\", 0]\nb = [\"1/6\", \"2/3\", \"1/6\"]\n{extra}"
+    )
+}
+
+#[test]
+fn an_rkn_file_is_the_method_it_writes_down() {
+    use steplab::method::parse_nystrom;
+    // The special form: G as worked by hand; velocity-free only.
+    let special = Method::Nystrom(std::sync::Arc::new(
+        parse_nystrom(&special_form("order = 4\n"), "n4.toml").unwrap(),
+    ));
+    let g = amplification_matrix(&special, 1.0, 0.0).unwrap();
+    let expected = g_by_hand(1.0);
+    assert!((g[0][0] - expected[0][0]).abs() < 1e-15 && (g[1][0] - expected[1][0]).abs() < 1e-15);
+    assert_eq!(
+        amplification_matrix(&special, 1.0, 0.1).unwrap_err(),
+        steplab::model::StepError::VelocityDependent
+    );
+    // The general form: stage velocities a = RK4's, the built-in at every (Ω, δ).
+    let general = Method::Nystrom(std::sync::Arc::new(
+        parse_nystrom(
+            "c = [0, 0.5, 0.5, 1]\na_bar = [[0, 0, 0, 0], [\"1/8\", 0, 0, 0], [\"1/8\", 0, 0, 0], [0, 0, 0.5, 0]]\n\
+             a = [[0, 0, 0, 0], [0.5, 0, 0, 0], [0, 0.5, 0, 0], [0, 0, 1, 0]]\n\
+             b_bar = [\"1/6\", \"1/6\", \"1/6\", 0]\nb = [\"1/6\", \"1/3\", \"1/3\", \"1/6\"]\n",
+            "n4g.toml",
+        )
+        .unwrap(),
+    ));
+    for (w, d) in [(1.0, 0.0), (0.5, 0.3), (0.0, 2.0)] {
+        let (a, b) = (
+            amplification_matrix(&general, w, d).unwrap(),
+            amplification_matrix(&nystrom4(), w, d).unwrap(),
+        );
+        for i in 0..2 {
+            for j in 0..2 {
+                assert!((a[i][j] - b[i][j]).abs() < 1e-15, "Ω = {w}, δ = {d}");
+            }
+        }
+    }
+}
+
+#[test]
+fn an_rkn_file_is_refused_where_it_is_wrong() {
+    use steplab::method::parse_nystrom;
+    let refused = |text: &str, says: &str| {
+        let e = parse_nystrom(text, "f.toml").unwrap_err().0;
+        assert!(e.contains(says), "{says:?} not in {e}");
+    };
+    // Orders from the Nyström trees, on both sides of the true one.
+    refused(&special_form("order = 5\n"), "only to order 4");
+    refused(&special_form("order = 3\n"), "write order = 4");
+    // Explicit only; consistent velocity stages; consistent weights.
+    refused(
+        &special_form("").replace("[0, 0, 0], [\"1/8\"", "[0, 0.1, 0], [\"1/8\""),
+        "on or above the diagonal",
+    );
+    refused(
+        &special_form("a = [[0, 0, 0], [0.4, 0, 0], [0, 1, 0]]\n"),
+        "row 2 sums to 0.4",
+    );
+    refused(
+        &special_form("").replace("b = [\"1/6\", \"2/3\", \"1/6\"]", "b = [0.2, 0.6, 0.1]"),
+        "not 1/2 and 1",
+    );
+    refused(&special_form("stages = 3\n"), "unknown key 'stages'");
+    refused(
+        &special_form("").replace("c = [0, \"1/2\", 1]", "c = [0, 1]"),
+        "key 'c' has 2",
+    );
+}
+
+#[test]
+fn the_cli_reads_rkn_files_and_refuses_damping_for_the_special_form() {
+    use crate::support::{assert_bad_input, steplab};
+    let path = "examples/methods/nystrom4.toml";
+    let spec = format!("rkn:{path}");
+    let o = steplab(&["methods", "-m", &spec, "--format", "json"]);
+    assert!(o.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v[0]["order"], 4);
+    assert_eq!(v[0]["force_evaluations"], 3);
+    assert_eq!(v[0]["dispersion_order"], 4);
+    assert_bad_input(
+        &["eig", "-m", &spec, "--omega", "1", "--delta", "0.1"],
+        "'a' matrix",
+    );
+    assert_bad_input(&["limits", "-m", &spec], "no limit in δ");
+    let o = steplab(&["sweep", "-m", &spec, "-r", "4", "--format", "csv"]);
+    let csv = String::from_utf8(o.stdout).unwrap();
+    assert!(o.status.success());
+    assert!(
+        csv.lines().any(|l| l.contains(",velocity-dependent,")),
+        "{csv}"
+    );
+    assert!(csv.lines().any(|l| l.contains(",ok,")), "{csv}");
+}
