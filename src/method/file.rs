@@ -29,6 +29,8 @@
 //! b_bar = ["1/6", "1/3", 0]
 //! b     = ["1/6", "2/3", "1/6"]
 //! # a = [[0, 0, 0], ["1/2", 0, 0], [0, 1, 0]]  # optional: stage velocities
+//! # b_bar_embedded = [...], b_embedded = [...]  # optional: an embedded pair
+//! # order_embedded = 3       # optional, with them; checked likewise
 //! ```
 //!
 //! An RKN file without `a` is the special form: it refuses a velocity-dependent
@@ -45,7 +47,7 @@
 use crate::input::exact;
 use toml::Value;
 
-use super::nystrom::Nystrom;
+use super::nystrom::{EmbeddedWeights, Nystrom};
 use super::splitting::{self, Splitting};
 use super::trees::{self, ButcherTableau, COEFFICIENT_PRECISION, MAX_ORDER, NystromTableau};
 use super::{SpecError, Tableau, parse_value};
@@ -411,6 +413,9 @@ pub fn parse_nystrom(text: &str, path: &str) -> Result<Nystrom, SpecError> {
             "a",
             "b_bar",
             "b",
+            "b_bar_embedded",
+            "b_embedded",
+            "order_embedded",
         ],
     )?;
     let b = required(path, &table, "b")?;
@@ -465,6 +470,7 @@ pub fn parse_nystrom(text: &str, path: &str) -> Result<Nystrom, SpecError> {
         satisfied,
         "on x'' = a(x) the method satisfies",
     )?;
+    let embedded = nystrom_embedded(path, &table, &c, &a_bar, (&b_bar, &b))?;
     let description = match table.get("description") {
         Some(Value::String(d)) => d.clone(),
         _ => format!(
@@ -485,7 +491,7 @@ pub fn parse_nystrom(text: &str, path: &str) -> Result<Nystrom, SpecError> {
             })
             .collect()
     };
-    Ok(Nystrom::new(
+    let method = Nystrom::new(
         &name,
         &description,
         Some(satisfied),
@@ -494,5 +500,66 @@ pub fn parse_nystrom(text: &str, path: &str) -> Result<Nystrom, SpecError> {
         a.map(strict),
         b_bar,
         b,
-    ))
+    );
+    Ok(match embedded {
+        Some((b_bar_hat, b_hat, order)) => method.with_embedded(b_bar_hat, b_hat, order),
+        None => method,
+    })
+}
+
+/// An RKN file's embedded weights `b_bar_embedded` and `b_embedded` (both
+/// or neither) with their order from the Nyström trees, checked against
+/// `order_embedded` where the file gives it, and refused where they are the
+/// main weights (the estimate would vanish).
+fn nystrom_embedded(
+    path: &str,
+    table: &Table,
+    c: &[f64],
+    a_bar: &[Vec<f64>],
+    (b_bar, b): (&[f64], &[f64]),
+) -> Result<Option<EmbeddedWeights>, SpecError> {
+    let declared = declared_order(path, table, "order_embedded")?;
+    let (hat_bar, hat) = match (
+        list(path, table, "b_bar_embedded")?,
+        list(path, table, "b_embedded")?,
+    ) {
+        (None, None) if declared.is_none() => return Ok(None),
+        (Some(x), Some(v)) => (x, v),
+        _ => {
+            return Err(SpecError(format!(
+                "{path}: an embedded pair needs both 'b_bar_embedded' and 'b_embedded' (and optionally 'order_embedded')"
+            )));
+        }
+    };
+    for (key, list) in [("b_bar_embedded", &hat_bar), ("b_embedded", &hat)] {
+        if list.len() != b.len() {
+            return Err(SpecError(format!(
+                "{path}: key '{key}' has {} weights but 'b' has {}",
+                list.len(),
+                b.len()
+            )));
+        }
+    }
+    if hat_bar[..] == b_bar[..] && hat[..] == b[..] {
+        return Err(SpecError(format!(
+            "{path}: keys 'b_bar_embedded', 'b_embedded': the embedded weights are the main ones: the error estimate would be identically zero"
+        )));
+    }
+    let order = NystromTableau::new(c, a_bar, &hat_bar, &hat)
+        .map_err(|e| SpecError(format!("{path}: {e}")))?
+        .orders()
+        .method();
+    if order == 0 {
+        return Err(SpecError(format!(
+            "{path}: keys 'b_bar_embedded', 'b_embedded': the embedded weights are not consistent (they must sum to 1/2 and 1)"
+        )));
+    }
+    check_order(
+        path,
+        "order_embedded",
+        declared,
+        order,
+        "the embedded weights satisfy",
+    )?;
+    Ok(Some((hat_bar, hat, order)))
 }

@@ -20,6 +20,9 @@
 use super::{Integrator, MethodInfo, Solve, State};
 use crate::model::{Force, StepError, Vector};
 
+/// An embedded solution's position and velocity weights `(b̄̂, b̂)` and its order.
+pub type EmbeddedWeights = (Vec<f64>, Vec<f64>, u32);
+
 /// An explicit Runge–Kutta–Nyström method in the general form (module docs).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Nystrom {
@@ -40,9 +43,15 @@ pub struct Nystrom {
     pub b_bar: Vec<f64>,
     /// Velocity weights `bᵢ`.
     pub b: Vec<f64>,
+    /// An embedded pair's weights `(b̄̂, b̂)` and their order, for an error
+    /// estimate from the same stages.
+    pub embedded: Option<EmbeddedWeights>,
     /// For each stage, an earlier stage with the same `cᵢ` and row of `ā`:
     /// the same force on a velocity-free problem.
     same_position: Vec<Option<usize>>,
+    /// The last stage is `a(x₊, v₊)` (`c = 1`, its rows the weights): on a
+    /// velocity-free force it is the next step's first (first same as last).
+    first_same_as_last: bool,
 }
 
 impl Nystrom {
@@ -81,6 +90,12 @@ impl Nystrom {
                 })
             })
             .collect();
+        let s = c.len();
+        let first_same_as_last = s > 1
+            && c[0] == 0.0
+            && c[s - 1] == 1.0
+            && b_bar[s - 1] == 0.0
+            && a_bar[s - 1][..] == b_bar[..s - 1];
         Nystrom {
             name: name.into(),
             description: description.into(),
@@ -90,8 +105,106 @@ impl Nystrom {
             a,
             b_bar,
             b,
+            embedded: None,
             same_position,
+            first_same_as_last,
         }
+    }
+
+    /// The same method with embedded weights `(b̄̂, b̂)` of order `order`.
+    pub fn with_embedded(self, b_bar: Vec<f64>, b: Vec<f64>, order: u32) -> Self {
+        Nystrom {
+            embedded: Some((b_bar, b, order)),
+            ..self
+        }
+    }
+
+    /// Dormand, El-Mikkawy and Prince's RKN6(4)6FM (1987, IMA J. Numer.
+    /// Anal. 7, Table 3), for `x'' = a(x)`: six stages, the last at `x₊`
+    /// (five evaluations a step), order 6 with an embedded order 4. The
+    /// digits are the closed forms in `√8581` as OrdinaryDiffEq.jl's
+    /// `DPRKN6` tableau gives them; the tests check both orders against the
+    /// Nyström trees. A special-form method (it refuses damping), so not a
+    /// built-in of the catalogue, where every method steps at every `(Ω, δ)`:
+    /// `rkn:examples/methods/dprkn6.toml` holds the same digits.
+    #[allow(
+        clippy::excessive_precision,
+        reason = "the published coefficients, digit for digit"
+    )]
+    pub fn dprkn6() -> Self {
+        let c = vec![
+            0.0,
+            0.12929590313670442,
+            0.25859180627340883,
+            0.67029708261548,
+            0.9,
+            1.0,
+        ];
+        let a_bar = vec![
+            vec![],
+            vec![0.008358715283968025],
+            vec![0.011144953711957367, 0.022289907423914734],
+            vec![0.1454747428010918, -0.22986064052264749, 0.3090349872029675],
+            vec![
+                -0.20766826295078997,
+                0.6863667842925143,
+                -0.19954927787234925,
+                0.12585075653062489,
+            ],
+            vec![
+                0.07811016144349478,
+                0.0,
+                0.2882917411897668,
+                0.12242553717457041,
+                0.011172560192168035,
+            ],
+        ];
+        let b_bar = vec![
+            0.07811016144349478,
+            0.0,
+            0.2882917411897668,
+            0.12242553717457041,
+            0.011172560192168035,
+            0.0,
+        ];
+        let b = vec![
+            0.07811016144349478,
+            0.0,
+            0.3888434787059826,
+            0.3713207579288423,
+            0.11172560192168035,
+            0.05,
+        ];
+        // The published error weights are b̄ − b̄̂ and b − b̂.
+        let b_bar_error = [
+            -0.9807490989269235,
+            2.406751371924452,
+            -1.559600370364267,
+            0.12242553717457041,
+            0.011172560192168035,
+            0.0,
+        ];
+        let b_error = [
+            0.023504273504273504,
+            0.0,
+            -0.07242330719764424,
+            0.17543989844952962,
+            -0.2765208647561589,
+            0.15,
+        ];
+        let minus = |w: &[f64], e: &[f64]| w.iter().zip(e).map(|(w, e)| w - e).collect();
+        let (b_bar_hat, b_hat) = (minus(&b_bar, &b_bar_error), minus(&b, &b_error));
+        Self::new(
+            "dprkn6",
+            "Dormand–El-Mikkawy–Prince RKN6(4) embedded pair for x'' = a(x): five evaluations per step (first same as last), an error estimate for adaptive steps",
+            Some(6),
+            c,
+            a_bar,
+            None,
+            b_bar,
+            b,
+        )
+        .with_embedded(b_bar_hat, b_hat, 4)
     }
 
     /// Nyström's classical fourth-order method (1925), the general form of
@@ -156,15 +269,61 @@ impl Integrator for Nystrom {
         state: &mut State<V>,
         dt: f64,
     ) -> Result<(), StepError> {
+        let k = self.stages(force, state, dt)?;
+        self.finish(force, state, dt, &k);
+        Ok(())
+    }
+
+    fn embedded_order(&self) -> Option<u32> {
+        self.embedded.as_ref().map(|e| e.2)
+    }
+
+    fn step_with_error<V: Vector, F: Force<V>>(
+        &self,
+        force: &F,
+        state: &mut State<V>,
+        dt: f64,
+    ) -> Result<Option<(V, V)>, StepError> {
+        let k = self.stages(force, state, dt)?;
+        let error = self.embedded.as_ref().map(|(b_bar_hat, b_hat, _)| {
+            let mut x = state.x.zeros_like();
+            let mut v = state.v.zeros_like();
+            for (i, ki) in k.iter().enumerate() {
+                x.axpy((self.b_bar[i] - b_bar_hat[i]) * dt * dt, ki);
+                v.axpy((self.b[i] - b_hat[i]) * dt, ki);
+            }
+            (x, v)
+        });
+        self.finish(force, state, dt, &k);
+        Ok(error)
+    }
+}
+
+impl Nystrom {
+    /// The stage forces `kᵢ` of a step from `state`.
+    #[inline(always)]
+    fn stages<V: Vector, F: Force<V>>(
+        &self,
+        force: &F,
+        state: &mut State<V>,
+        dt: f64,
+    ) -> Result<Vec<V>, StepError> {
         let velocity_free = force.is_velocity_free();
         if self.a.is_none() && !velocity_free {
             return Err(StepError::VelocityDependent);
         }
+        let cached = state.accel.take().filter(|_| velocity_free);
         let mut k: Vec<V> = Vec::with_capacity(self.c.len());
         for (i, &c) in self.c.iter().enumerate() {
             if velocity_free && let Some(j) = self.same_position[i] {
                 let again = k[j].clone();
                 k.push(again);
+                continue;
+            }
+            if i == 0
+                && let Some(a0) = &cached
+            {
+                k.push(a0.clone());
                 continue;
             }
             let mut x = state.x.clone();
@@ -178,6 +337,13 @@ impl Integrator for Nystrom {
             }
             k.push(force.accel(&x, &v, state.t + c * dt));
         }
+        Ok(k)
+    }
+
+    /// `x₊`, `v₊` and the time from the stage forces; the last stage's force
+    /// left for the next step where it is `a(x₊)`.
+    #[inline(always)]
+    fn finish<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64, k: &[V]) {
         let v0 = state.v.clone();
         state.x.axpy(dt, &v0);
         for (i, ki) in k.iter().enumerate() {
@@ -185,6 +351,7 @@ impl Integrator for Nystrom {
             state.v.axpy(self.b[i] * dt, ki);
         }
         state.t += dt;
-        Ok(())
+        state.accel =
+            (self.first_same_as_last && force.is_velocity_free()).then(|| k[k.len() - 1].clone());
     }
 }

@@ -217,3 +217,116 @@ fn the_cli_reads_rkn_files_and_refuses_damping_for_the_special_form() {
     );
     assert!(csv.lines().any(|l| l.contains(",ok,")), "{csv}");
 }
+
+#[test]
+fn dprkn6_is_a_six_four_pair_by_its_trees_and_on_the_orbit() {
+    use steplab::method::Nystrom;
+    use steplab::method::trees::NystromTableau;
+    let m = Nystrom::dprkn6();
+    let square: Vec<Vec<f64>> = (0..6)
+        .map(|i| {
+            (0..6)
+                .map(|j| m.a_bar[i].get(j).copied().unwrap_or(0.0))
+                .collect()
+        })
+        .collect();
+    let main = NystromTableau::new(&m.c, &square, &m.b_bar, &m.b)
+        .unwrap()
+        .orders();
+    assert_eq!((main.position, main.velocity), (6, 6), "{main:?}");
+    let (b_bar_hat, b_hat, order) = m.embedded.clone().unwrap();
+    let embedded = NystromTableau::new(&m.c, &square, &b_bar_hat, &b_hat)
+        .unwrap()
+        .orders();
+    assert_eq!((embedded.method(), order), (4, 4), "{embedded:?}");
+    // The last stage is a(x₊): five evaluations a step, not six.
+    let method = Method::Nystrom(std::sync::Arc::new(m));
+    assert_eq!(cost_per_step(&method, 0.5, 0.0), (5, 0));
+    // On the orbit the sixth order holds as check asserts orders (at
+    // least the claim, less 0.2), and a seventh-order claim is refused.
+    let claims = [Expect::NonlinearOrder(6.0), Expect::NonlinearOrder(7.0)];
+    let o = check(&method, &claims, &CheckOptions::default());
+    assert!(o[0].pass && !o[1].pass, "{o:?}");
+    // A special-form pair: damping is refused, not integrated wrongly.
+    assert!(amplification_matrix(&method, 1.0, 0.1).is_err());
+}
+
+#[test]
+fn dprkn6_adapts_its_step_to_the_tolerance() {
+    // On the ten-orbit Kepler scene (e = 0.6) the final error falls with the
+    // tolerance, about as rtol^(6/7) for a sixth-order solution controlled by
+    // its fourth-order estimate (local extrapolation): at least tenfold per
+    // two decades.
+    use crate::support::steplab;
+    let o = steplab(&[
+        "work-precision",
+        "--scene",
+        "orbit",
+        "--t-end",
+        "62.83185307179586",
+        "--adaptive",
+        "rkn:examples/methods/dprkn6.toml",
+        "--format",
+        "csv",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8(o.stdout).unwrap();
+    let mut rows = csv::Reader::from_reader(text.as_bytes());
+    let header = rows.headers().unwrap().clone();
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let (rtol, error) = (col("rtol"), col("final_position_error"));
+    let points: Vec<(f64, f64)> = rows
+        .records()
+        .map(|r| {
+            let r = r.unwrap();
+            (r[rtol].parse().unwrap(), r[error].parse().unwrap())
+        })
+        .collect();
+    let at = |t: f64| {
+        points
+            .iter()
+            .find(|p| (p.0 / t - 1.0).abs() < 1e-9)
+            .unwrap()
+            .1
+    };
+    for (loose, tight) in [(1e-4, 1e-6), (1e-6, 1e-8), (1e-8, 1e-10)] {
+        assert!(
+            at(tight) * 10.0 < at(loose),
+            "{loose} → {tight}: {points:?}"
+        );
+    }
+    assert!(at(1e-10) < 1e-10, "{points:?}");
+}
+
+#[test]
+fn the_dprkn6_file_is_the_published_pair() {
+    use steplab::method::{Nystrom, read_nystrom};
+    let file = read_nystrom("examples/methods/dprkn6.toml").unwrap();
+    let built = Nystrom::dprkn6();
+    assert_eq!(
+        (file.order, file.embedded.as_ref().map(|e| e.2)),
+        (Some(6), Some(4))
+    );
+    let close = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-16);
+    assert!(
+        close(&file.c, &built.c) && close(&file.b_bar, &built.b_bar) && close(&file.b, &built.b)
+    );
+    for (r, s) in file.a_bar.iter().zip(&built.a_bar) {
+        assert!(close(r, s), "{r:?} against {s:?}");
+    }
+    let (fe, be) = (file.embedded.unwrap(), built.embedded.unwrap());
+    assert!(close(&fe.0, &be.0) && close(&fe.1, &be.1));
+    // Embedded weights equal to the main ones are refused.
+    let text = std::fs::read_to_string("examples/methods/dprkn6.toml").unwrap();
+    let start = text.find("b_bar_embedded").unwrap();
+    let same = format!(
+        "{}b_bar_embedded = {:?}\nb_embedded = {:?}\n",
+        &text[..start],
+        built.b_bar,
+        built.b
+    );
+    let e = steplab::method::parse_nystrom(&same, "same.toml")
+        .unwrap_err()
+        .0;
+    assert!(e.contains("identically zero"), "{e}");
+}
