@@ -52,12 +52,12 @@ pub const DEFAULT_TOLERANCE: f64 = 1e-12;
 /// with no failure there is unbounded).
 ///
 /// ```
-/// use steplab::analysis::{DEFAULT_MAX, Limit, LimitOptions, limits};
+/// use steplab::analysis::{Limit, LimitOptions, limits};
 /// use steplab::method::Method;
 ///
 /// // The trapezoidal rule is A-stable: no limit up to 100, nor up to 10.
 /// let tr: Method = "trapezoidal".parse().unwrap();
-/// assert_eq!(LimitOptions::default().max, DEFAULT_MAX);
+/// assert_eq!(LimitOptions::default().max, 100.0);
 /// assert_eq!(limits(&tr, &LimitOptions::default()).omega_stable, Limit::Unbounded);
 /// let near = LimitOptions { max: 10.0, ..LimitOptions::default() };
 /// assert_eq!(limits(&tr, &near).omega_stable, Limit::Unbounded);

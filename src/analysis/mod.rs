@@ -22,11 +22,10 @@ mod sweep;
 pub use advise::{Advice, Verdict, advise, cost_per_step};
 pub use dispersion::{Dispersion, dispersion};
 pub use limits::{
-    DEFAULT_MAX, DEFAULT_TOLERANCE, Limit, LimitOptions, Limits, SpringDamper, StepLimits, limits,
-    step_limits,
+    DEFAULT_TOLERANCE, Limit, LimitOptions, Limits, SpringDamper, StepLimits, limits, step_limits,
 };
 pub use linearise::{Amplification, amplification_matrix, amplification_matrix_n};
-pub use spectrum::{Class, Eigenvalue, SCALED_MAX, Spectrum, classify, rho_infinity, spectrum};
+pub use spectrum::{Class, Eigenvalue, Spectrum, classify, rho_infinity, spectrum};
 pub use sweep::{BuiltinSweep, ClassCounts, Grid, Interval, SweepPoint, sweep, sweep_counts};
 
 /// Building blocks below the API above, public only so that the test suite
@@ -43,6 +42,7 @@ pub mod internals {
         modified_energy_bound,
     };
     pub use super::limits::limit_of;
+    pub use super::spectrum::SCALED_MAX;
     pub use super::spectrum::{
         deciding_eigenvalues, exact_eigenvalues, principal_pair, velocity_decay,
     };
@@ -53,8 +53,10 @@ pub mod internals {
 pub(crate) use eigen::{DOUBLE_ROOT_RELATIVE, spectral_radius};
 pub(crate) use exact::{exact_propagator, one_step_map};
 pub(crate) use invariant::conserved_form_energy_bound;
+pub(crate) use limits::DEFAULT_MAX;
 #[cfg(feature = "plot")]
 pub(crate) use limits::{delta_monotone, delta_stable, omega_stable};
 #[cfg(feature = "plot")]
 pub(crate) use region::{is_first_order, stability_modulus};
+pub(crate) use spectrum::SCALED_MAX;
 pub(crate) use spectrum::{deciding_spectral_radius, outcome_text, spectral_radius_at};

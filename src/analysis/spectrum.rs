@@ -459,7 +459,8 @@ pub(crate) const OMEGA_INFINITY: f64 = SCALED_MAX;
 /// far past it the steps overflow (an explicit s-stage step forms Ω^s).
 ///
 /// ```
-/// use steplab::analysis::{SCALED_MAX, spectrum};
+/// use steplab::analysis::internals::SCALED_MAX;
+/// use steplab::analysis::spectrum;
 /// use steplab::method::Method;
 ///
 /// let be: Method = "backward-euler".parse().unwrap();

@@ -160,6 +160,17 @@ fn check_order(
     }
 }
 
+/// The weights `b`, one per stage, at least one.
+fn stage_weights(path: &str, table: &Table) -> Result<Vec<f64>, SpecError> {
+    let b = required(path, table, "b")?;
+    if b.is_empty() {
+        return Err(SpecError(format!(
+            "{path}: key 'b' is empty: a method needs at least one stage"
+        )));
+    }
+    Ok(b)
+}
+
 /// Reads a Butcher tableau (see the module docs); every malformed field is
 /// refused with the file and the field named.
 pub fn read_tableau(path: &str) -> Result<Tableau, SpecError> {
@@ -299,13 +310,8 @@ pub fn parse_tableau(text: &str, path: &str) -> Result<Tableau, SpecError> {
             "order_embedded",
         ],
     )?;
-    let b = required(path, &table, "b")?;
+    let b = stage_weights(path, &table)?;
     let s = b.len();
-    if s == 0 {
-        return Err(SpecError(format!(
-            "{path}: key 'b' is empty: a tableau needs at least one stage"
-        )));
-    }
     let a = stage_matrix(path, &table, s)?;
     let c = stage_nodes(path, &table, &a)?;
     let b_embedded = list(path, &table, "b_embedded")?;
@@ -418,13 +424,8 @@ pub fn parse_nystrom(text: &str, path: &str) -> Result<Nystrom, SpecError> {
             "order_embedded",
         ],
     )?;
-    let b = required(path, &table, "b")?;
+    let b = stage_weights(path, &table)?;
     let s = b.len();
-    if s == 0 {
-        return Err(SpecError(format!(
-            "{path}: key 'b' is empty: a method needs at least one stage"
-        )));
-    }
     let a_bar = matrix(path, &table, "a_bar", s)?
         .ok_or_else(|| SpecError(format!("{path}: key 'a_bar' is missing")))?;
     strictly_lower(path, "a_bar", &a_bar)?;

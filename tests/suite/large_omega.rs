@@ -144,7 +144,7 @@ fn every_method_gives_a_finite_spectrum_at_the_corners_of_the_accepted_plane() {
             env!("CARGO_MANIFEST_DIR")
         )));
     }
-    let top = steplab::analysis::SCALED_MAX;
+    let top = steplab::analysis::internals::SCALED_MAX;
     for method in &methods {
         for (omega, delta) in [(top, 0.0), (0.0, top), (top, top), (1e-8, 1e-8)] {
             let s = steplab::analysis::spectrum(method, omega, delta)
