@@ -135,6 +135,18 @@ pub(crate) fn dispersion_cells(d: &crate::analysis::Dispersion) -> Vec<(String, 
     ]
 }
 
+/// Refuses a method that cannot step with damping (a special-form RKN
+/// method) where `what` reads the δ axis: its δ limits do not exist, and
+/// drawing them as 0 would be wrong.
+pub(crate) fn steps_with_damping(method: &Method, what: &str) -> Result<(), Failure> {
+    match crate::analysis::amplification_matrix(method, 0.0, 1e-8) {
+        Err(crate::model::StepError::VelocityDependent) => Err(Failure::input(format!(
+            "{method} is a special-form RKN method for x'' = a(x): {what} reads the damping axis δ, where it cannot step (give its file an 'a' matrix for the stage velocities, or leave it out)"
+        ))),
+        _ => Ok(()),
+    }
+}
+
 pub(crate) fn all_if_empty(methods: Vec<Method>) -> Vec<Method> {
     if methods.is_empty() {
         Method::builtin()

@@ -58,6 +58,11 @@ pub fn run(a: PlotArgs, out: &mut impl Write) -> Result<(), Failure> {
     let name = a.kind.as_deref().unwrap_or_default();
     let kind = kind(name).map_err(|e| Failure::input(e.0))?;
     let request = request(&a, kind.name)?;
+    if kind.options.contains(&"delta-max") {
+        for m in &request.methods {
+            super::steps_with_damping(m, &format!("plot {}", kind.name))?;
+        }
+    }
     let plot = (kind.build)(&request).map_err(|e| Failure::input(e.0))?;
     let (width, height) = a.size.unwrap_or(plot.size);
     let options = RenderOptions {

@@ -16,6 +16,7 @@ pub fn run(a: ReportArgs, out: &mut impl Write) -> Result<(), Failure> {
     })?;
     let mut stems: Vec<(String, String)> = Vec::new();
     for m in &a.method {
+        super::steps_with_damping(m, "the report")?;
         let stem = crate::report::file_stem(m);
         if let Some((other, _)) = stems.iter().find(|(_, s)| *s == stem) {
             return Err(Failure::input(format!(

@@ -208,6 +208,17 @@ fn the_cli_reads_rkn_files_and_refuses_damping_for_the_special_form() {
         "'a' matrix",
     );
     assert_bad_input(&["limits", "-m", &spec], "no limit in δ");
+    // Where a command reads the δ axis it refuses, and writes nothing.
+    let out = std::env::temp_dir().join(format!("steplab-rkn-report-{}", std::process::id()));
+    assert_bad_input(
+        &["report", "-m", &spec, "--out", out.to_str().unwrap()],
+        "special-form RKN method",
+    );
+    assert!(!out.exists());
+    assert_bad_input(
+        &["plot", "stability", "-m", &spec, "--out", "-"],
+        "damping axis",
+    );
     let o = steplab(&["sweep", "-m", &spec, "-r", "4", "--format", "csv"]);
     let csv = String::from_utf8(o.stdout).unwrap();
     assert!(o.status.success());
