@@ -172,6 +172,10 @@ fn an_rkn_file_is_refused_where_it_is_wrong() {
     // Orders from the Nyström trees, on both sides of the true one.
     refused(&special_form("order = 5\n"), "only to order 4");
     refused(&special_form("order = 3\n"), "write order = 4");
+    // Out of the checkable range: below 1 is no order, above the trees' reach
+    // is refused as uncheckable.
+    refused(&special_form("order = 0\n"), "must be a whole number from 1 to");
+    refused(&special_form("order = 99\n"), "checked only up to order");
     // Explicit only; consistent velocity stages; consistent weights.
     refused(
         &special_form("").replace("[0, 0, 0], [\"1/8\"", "[0, 0.1, 0], [\"1/8\""),
