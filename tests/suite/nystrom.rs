@@ -174,7 +174,10 @@ fn an_rkn_file_is_refused_where_it_is_wrong() {
     refused(&special_form("order = 3\n"), "write order = 4");
     // Out of the checkable range: below 1 is no order, above the trees' reach
     // is refused as uncheckable.
-    refused(&special_form("order = 0\n"), "must be a whole number from 1 to");
+    refused(
+        &special_form("order = 0\n"),
+        "must be a whole number from 1 to",
+    );
     refused(&special_form("order = 99\n"), "checked only up to order");
     // Explicit only; consistent velocity stages; consistent weights.
     refused(
