@@ -348,3 +348,101 @@ fn the_dprkn6_file_is_the_published_pair() {
         .0;
     assert!(e.contains("identically zero"), "{e}");
 }
+
+/// `(force evaluations, final position error)` of the adaptive runs of
+/// `spec` on the ten-orbit Kepler scene (e = 0.6), loosest tolerance first.
+fn orbit_work(spec: &str) -> Vec<(f64, f64)> {
+    let o = crate::support::steplab(&[
+        "work-precision",
+        "--scene",
+        "orbit",
+        "--t-end",
+        "62.83185307179586",
+        "--adaptive",
+        spec,
+        "--format",
+        "csv",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut rows = csv::Reader::from_reader(&o.stdout[..]);
+    let header = rows.headers().unwrap().clone();
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let (evals, error) = (col("force_evaluations"), col("final_position_error"));
+    rows.records()
+        .map(|r| {
+            let r = r.unwrap();
+            (r[evals].parse().unwrap(), r[error].parse().unwrap())
+        })
+        .collect()
+}
+
+/// Evaluations at final error `target` by log–log interpolation between
+/// the runs that bracket it.
+fn evaluations_at(points: &[(f64, f64)], target: f64) -> f64 {
+    let w = points
+        .windows(2)
+        .find(|w| w[0].1 >= target && w[1].1 <= target)
+        .unwrap_or_else(|| panic!("{target} not bracketed by {points:?}"));
+    let s = (w[0].1 / target).ln() / (w[0].1 / w[1].1).ln();
+    (w[0].0.ln() + s * (w[1].0 / w[0].0).ln()).exp()
+}
+
+#[test]
+fn dprkn8_needs_fewer_evaluations_than_scipy_dop853() {
+    // DOP853's counts are scipy's own (data/peers/orbit.csv, measured with
+    // solve_ivp on the same scene); steplab's are its runs here.
+    let peers = std::fs::read_to_string("data/peers/orbit.csv").unwrap();
+    let mut rows = csv::Reader::from_reader(peers.as_bytes());
+    let header = rows.headers().unwrap().clone();
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let (method, evals, error) = (
+        col("method"),
+        col("force_evaluations"),
+        col("final_position_error"),
+    );
+    let dop853: Vec<(f64, f64)> = rows
+        .records()
+        .map(|r| r.unwrap())
+        .filter(|r| &r[method] == "DOP853")
+        .map(|r| (r[evals].parse().unwrap(), r[error].parse().unwrap()))
+        .collect();
+    let dprkn8 = orbit_work("rkn:examples/methods/dprkn8.toml");
+    for target in [1e-8, 1e-10] {
+        let (ours, theirs) = (
+            evaluations_at(&dprkn8, target),
+            evaluations_at(&dop853, target),
+        );
+        assert!(
+            ours < theirs,
+            "at {target}: dprkn8 {ours:.0}, DOP853 {theirs:.0}"
+        );
+    }
+}
+
+#[test]
+fn the_dprkn8_file_is_an_eight_six_pair_by_its_trees() {
+    use steplab::method::{parse_nystrom, read_nystrom};
+    let m = read_nystrom("examples/methods/dprkn8.toml").unwrap();
+    assert_eq!(
+        (m.order, m.embedded.as_ref().map(|e| e.2)),
+        (Some(8), Some(6))
+    );
+    let text = std::fs::read_to_string("examples/methods/dprkn8.toml").unwrap();
+    for (claim, says) in [
+        ("order = 9", "only to order 8"),
+        ("order_embedded = 7", "only to order 6"),
+    ] {
+        let key = claim.split(" =").next().unwrap();
+        let line = text
+            .lines()
+            .find(|l| l.starts_with(&format!("{key} =")))
+            .unwrap();
+        let e = parse_nystrom(&text.replace(line, claim), "d8.toml")
+            .unwrap_err()
+            .0;
+        assert!(e.contains(says), "{claim}: {e}");
+    }
+    // Eight evaluations a step: the ninth stage is a(x₊), the next step's first.
+    let method = Method::Nystrom(std::sync::Arc::new(m));
+    assert_eq!(cost_per_step(&method, 0.5, 0.0), (8, 0));
+}
