@@ -628,7 +628,8 @@ pub struct SimulateArgs {
 #[derive(Debug, Args)]
 pub struct AdaptiveArgs {
     /// Adapt the step to the tolerances, from the method's embedded error
-    /// estimate (dopri5, bs3, or rk:FILE.toml with b_embedded). A step is
+    /// estimate (dopri5, bs3, rk:FILE.toml with b_embedded, or rkn:FILE.toml
+    /// with b_bar_embedded and b_embedded, e.g. examples/methods/dprkn8.toml). A step is
     /// accepted when the RMS over the components of x and v of
     /// |e_i| / (atol + rtol·max(|q_i|, |q₊_i|)) is at most 1; the next step
     /// comes from a PI controller (Gustafsson; Hairer–Wanner's gains).
@@ -736,7 +737,8 @@ pub struct WorkPrecisionArgs {
 #[derive(Debug, Args)]
 pub struct WorkArgs {
     /// Method run with adaptive steps over the tolerances of --rtol
-    /// (repeatable; it needs an embedded pair: dopri5, bs3, rk:FILE.toml with b_embedded).
+    /// (repeatable; it needs an embedded pair: dopri5, bs3, rk:FILE.toml with b_embedded,
+    /// rkn:FILE.toml with b_bar_embedded and b_embedded).
     #[arg(long, value_name = "M", value_parser = parse_method)]
     pub adaptive: Vec<Method>,
     /// The adaptive runs' relative tolerances: one per decade from A to B.

@@ -142,7 +142,7 @@ impl fmt::Display for AdaptiveError {
         match self {
             AdaptiveError::NoEstimate(method) => write!(
                 f,
-                "{method} has no embedded error estimate to adapt its step: choose dopri5, bs3 or a tableau file with b_embedded (e.g. rk:examples/methods/rk4-embedded.toml), or drop --adaptive"
+                "{method} has no embedded error estimate to adapt its step: choose dopri5, bs3, a tableau file with b_embedded (e.g. rk:examples/methods/rk4-embedded.toml) or an RKN pair (rkn:examples/methods/dprkn8.toml), or drop --adaptive"
             ),
             AdaptiveError::Invalid(m) => f.write_str(m),
             AdaptiveError::TooManySteps {
