@@ -84,13 +84,23 @@ pub struct Dispersion {
     /// `c` in the same (positive: the numerical oscillation lags).
     pub dispersion_constant: Option<f64>,
     /// `r` in `1 − ρ(H) = c·H^{r+1} + …`; `None` where `ρ = 1` at every
-    /// stable `H` (a positive periodicity interval).
+    /// stable `H` (a positive periodicity interval) or where no order can
+    /// be read above round-off (a periodicity interval of 0):
+    /// [`Dispersion::dissipates_unknown`] tells the two apart.
     pub dissipation_order: Option<u32>,
     /// `c` in the same (positive: the method damps).
     pub dissipation_constant: Option<f64>,
     /// `H_p`: the principal pair is a complex pair on the unit circle and no
     /// root is outside it for every `0 < H < H_p` (0: none).
     pub periodicity_interval: Limit,
+}
+
+impl Dispersion {
+    /// The method damps (no periodicity interval) but its dissipation order
+    /// cannot be read: `1 − ρ` stays below round-off where its slope settles.
+    pub fn dissipates_unknown(&self) -> bool {
+        self.dissipation_order.is_none() && self.periodicity_interval == Limit::Finite(0.0)
+    }
 }
 
 /// The principal pair's `(ρ, θ)` at `H` on `a = −ω²x`, `None` where it is real.

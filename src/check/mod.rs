@@ -341,7 +341,12 @@ pub fn check<M: Integrator>(
                     Some(e),
                 ),
                 Expect::DissipationOrder(e) => {
-                    whole(dispersion.as_ref().and_then(|d| d.dissipation_order), e)
+                    // "none" means the pair stays on the unit circle, not
+                    // that the damping is too small to read.
+                    let unreadable = dispersion.as_ref().is_some_and(|d| d.dissipates_unknown());
+                    let (measured, pass) =
+                        whole(dispersion.as_ref().and_then(|d| d.dissipation_order), e);
+                    (measured, pass && !unreadable)
                 }
                 Expect::DispersionConstant(e) => {
                     constant(dispersion.as_ref().and_then(|d| d.dispersion_constant), e)

@@ -119,7 +119,9 @@ impl Tabular for Checked {
                     },
                     num(defect)
                 )),
-                Measured::Value(None) if matches!(o.expect, Expect::DissipationOrder(_)) => {
+                Measured::Value(None)
+                    if o.pass && matches!(o.expect, Expect::DissipationOrder(_)) =>
+                {
                     Cell::text(NO_DISSIPATION)
                 }
                 Measured::Value(None) => Cell::text("no order fits"),

@@ -34,7 +34,8 @@ struct Listing(Vec<Listed>);
 
 impl Tabular for Listing {
     /// The dispersion and dissipation orders as `disp` and `diss` (`none`:
-    /// no dissipation); their constants are in the JSON.
+    /// no dissipation; `-`: not readable above round-off); their constants
+    /// are in the JSON.
     fn table(&self) -> Table {
         let order = |o: Option<u32>| o.map_or(Cell::Missing, |o| Cell::Count(o.into()));
         let mut t = Table::rows([
@@ -61,12 +62,9 @@ impl Tabular for Listing {
                     .order
                     .map_or(Cell::Missing, |o| Cell::Count(o.into())),
                 order(l.dispersion.as_ref().and_then(|d| d.dispersion_order)),
-                match &l.dispersion {
-                    Some(d) => d
-                        .dissipation_order
-                        .map_or(Cell::text("none"), |o| Cell::Count(o.into())),
-                    None => Cell::Missing,
-                },
+                l.dispersion
+                    .as_ref()
+                    .map_or(Cell::Missing, super::dissipation_order_cell),
                 Cell::text(&l.info.description),
             ]);
         }

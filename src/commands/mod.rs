@@ -109,6 +109,16 @@ pub(crate) fn write_plot(
     crate::outfile::write(path, plot.svg().as_bytes(), &rules)
 }
 
+/// A dissipation order: `none` where the principal pair stays on the unit
+/// circle, `-` where it damps by less than round-off can resolve.
+pub(crate) fn dissipation_order_cell(d: &crate::analysis::Dispersion) -> Cell {
+    match d.dissipation_order {
+        Some(o) => Cell::Count(o.into()),
+        None if d.dissipates_unknown() => Cell::Missing,
+        None => Cell::text("none"),
+    }
+}
+
 /// The dispersion and dissipation fields of a record, as `eig` shows them
 /// (`none`: the principal pair stays on the unit circle).
 pub(crate) fn dispersion_cells(d: &crate::analysis::Dispersion) -> Vec<(String, Cell)> {
@@ -119,11 +129,7 @@ pub(crate) fn dispersion_cells(d: &crate::analysis::Dispersion) -> Vec<(String, 
             "dispersion_constant".into(),
             Cell::opt(d.dispersion_constant),
         ),
-        (
-            "dissipation_order".into(),
-            d.dissipation_order
-                .map_or(Cell::text("none"), |o| Cell::Count(o.into())),
-        ),
+        ("dissipation_order".into(), dissipation_order_cell(d)),
         (
             "dissipation_constant".into(),
             Cell::opt(d.dissipation_constant),

@@ -251,3 +251,30 @@ periodicity_interval = 2
         assert!(e.contains(says), "{bad}: {e}");
     }
 }
+
+#[test]
+fn a_damping_too_small_to_read_is_not_called_none() {
+    // RKN8(6) damps (ρ − 1 ≈ −1e-13 at H = 0.3, −1e-10 at 0.6, so its
+    // periodicity interval is 0) by less than round-off resolves where the
+    // slope settles: its dissipation order is unknown, not "none".
+    let d = dispersion(
+        &"rkn:examples/methods/dprkn8.toml"
+            .parse::<Method>()
+            .unwrap(),
+    )
+    .unwrap();
+    assert_eq!(d.periodicity_interval, Limit::Finite(0.0), "{d:?}");
+    assert!(d.dissipates_unknown(), "{d:?}");
+    assert!(!of("leapfrog").dissipates_unknown() && !of("rk4").dissipates_unknown());
+    let spec = crate::support::temp_file(
+        "unreadable.toml",
+        "[[expect]]\nmethod = \"rkn:examples/methods/dprkn8.toml\"\ndissipation_order = \"none\"\n",
+    );
+    let o = steplab(&["check", spec.to_str().unwrap()]);
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+}
