@@ -5,9 +5,7 @@ use std::io::Write;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::analysis::{
-    LimitOptions, Limits, SpringDamper, StepLimits, amplification_matrix, limits, step_limits,
-};
+use crate::analysis::{LimitOptions, Limits, SpringDamper, StepLimits, limits, step_limits};
 use crate::method::Method;
 
 use super::{Failure, all_if_empty};
@@ -101,16 +99,13 @@ impl Tabular for LimitTable {
 /// fails there (a special-form RKN method under damping), no limit along
 /// that axis exists to report, and 0 ("unstable for every Δt") would be wrong.
 fn searchable(method: &Method, options: &LimitOptions) -> Result<(), Failure> {
-    let start = options.ladder_start;
-    for (omega, delta, axis) in [(start, 0.0, "Ω"), (0.0, start, "δ")] {
-        if let Err(e) = amplification_matrix(method, omega, delta) {
-            return Err(Failure::input(format!(
-                "{method}: no limit in {axis} can be searched: at {axis} = {} the step fails: {e}",
-                exact(start)
-            )));
-        }
+    match super::unsteppable_axis(method, options.ladder_start) {
+        Some((axis, e)) => Err(Failure::input(format!(
+            "{method}: no limit in {axis} can be searched: at {axis} = {} the step fails: {e}",
+            exact(options.ladder_start)
+        ))),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 pub fn run(a: LimitsArgs, out: &mut impl Write) -> Result<(), Failure> {

@@ -37,7 +37,6 @@ impl Tabular for Listing {
     /// no dissipation; `-`: not readable above round-off); their constants
     /// are in the JSON.
     fn table(&self) -> Table {
-        let order = |o: Option<u32>| o.map_or(Cell::Missing, |o| Cell::Count(o.into()));
         let mut t = Table::rows([
             "name",
             "family",
@@ -58,10 +57,8 @@ impl Tabular for Listing {
                 Cell::Count(l.force_evaluations),
                 Cell::Text(l.info.solve.to_string()),
                 Cell::Flag(l.info.symplectic),
-                l.info
-                    .order
-                    .map_or(Cell::Missing, |o| Cell::Count(o.into())),
-                order(l.dispersion.as_ref().and_then(|d| d.dispersion_order)),
+                Cell::opt_count(l.info.order),
+                Cell::opt_count(l.dispersion.as_ref().and_then(|d| d.dispersion_order)),
                 l.dispersion
                     .as_ref()
                     .map_or(Cell::Missing, super::dissipation_order_cell),

@@ -122,9 +122,11 @@ pub(crate) fn dissipation_order_cell(d: &crate::analysis::Dispersion) -> Cell {
 /// The dispersion and dissipation fields of a record, as `eig` shows them
 /// (`none`: the principal pair stays on the unit circle).
 pub(crate) fn dispersion_cells(d: &crate::analysis::Dispersion) -> Vec<(String, Cell)> {
-    let order = |o: Option<u32>| o.map_or(Cell::Missing, |o| Cell::Count(o.into()));
     vec![
-        ("dispersion_order".into(), order(d.dispersion_order)),
+        (
+            "dispersion_order".into(),
+            Cell::opt_count(d.dispersion_order),
+        ),
         (
             "dispersion_constant".into(),
             Cell::opt(d.dispersion_constant),
@@ -141,12 +143,28 @@ pub(crate) fn dispersion_cells(d: &crate::analysis::Dispersion) -> Vec<(String, 
     ]
 }
 
+/// The first axis, Ω (δ = 0) or δ (K = 0), on which `method` cannot take
+/// a step at `start`, the first point of a limit's scan, with why.
+pub(crate) fn unsteppable_axis(
+    method: &Method,
+    start: f64,
+) -> Option<(&'static str, crate::model::StepError)> {
+    [(start, 0.0, "Ω"), (0.0, start, "δ")]
+        .into_iter()
+        .find_map(|(omega, delta, axis)| {
+            crate::analysis::amplification_matrix(method, omega, delta)
+                .err()
+                .map(|e| (axis, e))
+        })
+}
+
 /// Refuses a method that cannot step with damping (a special-form RKN
 /// method) where `what` reads the δ axis: its δ limits do not exist, and
 /// drawing them as 0 would be wrong.
 pub(crate) fn steps_with_damping(method: &Method, what: &str) -> Result<(), Failure> {
-    match crate::analysis::amplification_matrix(method, 0.0, 1e-8) {
-        Err(crate::model::StepError::VelocityDependent) => Err(Failure::input(format!(
+    let start = crate::analysis::LimitOptions::default().ladder_start;
+    match unsteppable_axis(method, start) {
+        Some(("δ", crate::model::StepError::VelocityDependent)) => Err(Failure::input(format!(
             "{method} is a special-form RKN method for x'' = a(x): {what} reads the damping axis δ, where it cannot step (give its file an 'a' matrix for the stage velocities, or leave it out)"
         ))),
         _ => Ok(()),

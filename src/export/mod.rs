@@ -45,6 +45,11 @@ impl Cell {
         x.map_or(Cell::Missing, Cell::Number)
     }
 
+    /// A whole number (an order), or missing.
+    pub fn opt_count(n: Option<u32>) -> Cell {
+        n.map_or(Cell::Missing, |n| Cell::Count(n.into()))
+    }
+
     /// Text.
     pub fn text(s: impl Into<String>) -> Cell {
         Cell::Text(s.into())

@@ -483,25 +483,7 @@ pub fn parse_nystrom(text: &str, path: &str) -> Result<Nystrom, SpecError> {
             }
         ),
     };
-    let strict = |m: Vec<Vec<f64>>| -> Vec<Vec<f64>> {
-        m.into_iter()
-            .enumerate()
-            .map(|(i, mut row)| {
-                row.truncate(i);
-                row
-            })
-            .collect()
-    };
-    let method = Nystrom::new(
-        &name,
-        &description,
-        Some(satisfied),
-        c,
-        strict(a_bar),
-        a.map(strict),
-        b_bar,
-        b,
-    );
+    let method = Nystrom::new(&name, &description, Some(satisfied), c, a_bar, a, b_bar, b);
     Ok(match embedded {
         Some((b_bar_hat, b_hat, order)) => method.with_embedded(b_bar_hat, b_hat, order),
         None => method,

@@ -55,8 +55,9 @@ pub struct Nystrom {
 }
 
 impl Nystrom {
-    /// A method from its coefficients; rows of `a_bar` and `a` may be given
-    /// shorter than `i` (the rest is 0).
+    /// A method from its coefficients: row `i` of `a_bar` and of `a` keeps
+    /// its first `i` entries (shorter rows are filled with 0; entries on
+    /// and above the diagonal are not read: the method is explicit).
     #[allow(
         clippy::too_many_arguments,
         reason = "the five coefficient arrays of the method's definition, each named as in the literature"
@@ -117,94 +118,6 @@ impl Nystrom {
             embedded: Some((b_bar, b, order)),
             ..self
         }
-    }
-
-    /// Dormand, El-Mikkawy and Prince's RKN6(4)6FM (1987, IMA J. Numer.
-    /// Anal. 7, Table 3), for `x'' = a(x)`: six stages, the last at `x₊`
-    /// (five evaluations a step), order 6 with an embedded order 4. The
-    /// digits are the closed forms in `√8581` as OrdinaryDiffEq.jl's
-    /// `DPRKN6` tableau gives them; the tests check both orders against the
-    /// Nyström trees. A special-form method (it refuses damping), so not a
-    /// built-in of the catalogue, where every method steps at every `(Ω, δ)`:
-    /// `rkn:examples/methods/dprkn6.toml` holds the same digits.
-    #[allow(
-        clippy::excessive_precision,
-        reason = "the published coefficients, digit for digit"
-    )]
-    pub fn dprkn6() -> Self {
-        let c = vec![
-            0.0,
-            0.12929590313670442,
-            0.25859180627340883,
-            0.67029708261548,
-            0.9,
-            1.0,
-        ];
-        let a_bar = vec![
-            vec![],
-            vec![0.008358715283968025],
-            vec![0.011144953711957367, 0.022289907423914734],
-            vec![0.1454747428010918, -0.22986064052264749, 0.3090349872029675],
-            vec![
-                -0.20766826295078997,
-                0.6863667842925143,
-                -0.19954927787234925,
-                0.12585075653062489,
-            ],
-            vec![
-                0.07811016144349478,
-                0.0,
-                0.2882917411897668,
-                0.12242553717457041,
-                0.011172560192168035,
-            ],
-        ];
-        let b_bar = vec![
-            0.07811016144349478,
-            0.0,
-            0.2882917411897668,
-            0.12242553717457041,
-            0.011172560192168035,
-            0.0,
-        ];
-        let b = vec![
-            0.07811016144349478,
-            0.0,
-            0.3888434787059826,
-            0.3713207579288423,
-            0.11172560192168035,
-            0.05,
-        ];
-        // The published error weights are b̄ − b̄̂ and b − b̂.
-        let b_bar_error = [
-            -0.9807490989269235,
-            2.406751371924452,
-            -1.559600370364267,
-            0.12242553717457041,
-            0.011172560192168035,
-            0.0,
-        ];
-        let b_error = [
-            0.023504273504273504,
-            0.0,
-            -0.07242330719764424,
-            0.17543989844952962,
-            -0.2765208647561589,
-            0.15,
-        ];
-        let minus = |w: &[f64], e: &[f64]| w.iter().zip(e).map(|(w, e)| w - e).collect();
-        let (b_bar_hat, b_hat) = (minus(&b_bar, &b_bar_error), minus(&b, &b_error));
-        Self::new(
-            "dprkn6",
-            "Dormand–El-Mikkawy–Prince RKN6(4) embedded pair for x'' = a(x): five evaluations per step (first same as last), an error estimate for adaptive steps",
-            Some(6),
-            c,
-            a_bar,
-            None,
-            b_bar,
-            b,
-        )
-        .with_embedded(b_bar_hat, b_hat, 4)
     }
 
     /// Nyström's classical fourth-order method (1925), the general form of
@@ -328,14 +241,21 @@ impl Nystrom {
             }
             let mut x = state.x.clone();
             x.axpy(c * dt, &state.v);
-            let mut v = state.v.clone();
             for (j, kj) in k.iter().enumerate() {
                 x.axpy(self.a_bar[i][j] * dt * dt, kj);
-                if let Some(a) = &self.a {
-                    v.axpy(a[i][j] * dt, kj);
-                }
             }
-            k.push(force.accel(&x, &v, state.t + c * dt));
+            // A velocity-free force never reads the stage velocity.
+            let v = match &self.a {
+                Some(a) if !velocity_free => {
+                    let mut v = state.v.clone();
+                    for (j, kj) in k.iter().enumerate() {
+                        v.axpy(a[i][j] * dt, kj);
+                    }
+                    Some(v)
+                }
+                _ => None,
+            };
+            k.push(force.accel(&x, v.as_ref().unwrap_or(&state.v), state.t + c * dt));
         }
         Ok(k)
     }
@@ -344,8 +264,7 @@ impl Nystrom {
     /// left for the next step where it is `a(x₊)`.
     #[inline(always)]
     fn finish<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64, k: &[V]) {
-        let v0 = state.v.clone();
-        state.x.axpy(dt, &v0);
+        state.x.axpy(dt, &state.v);
         for (i, ki) in k.iter().enumerate() {
             state.x.axpy(self.b_bar[i] * dt * dt, ki);
             state.v.axpy(self.b[i] * dt, ki);

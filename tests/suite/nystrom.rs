@@ -238,9 +238,9 @@ fn the_cli_reads_rkn_files_and_refuses_damping_for_the_special_form() {
 
 #[test]
 fn dprkn6_is_a_six_four_pair_by_its_trees_and_on_the_orbit() {
-    use steplab::method::Nystrom;
+    use steplab::method::read_nystrom;
     use steplab::method::trees::NystromTableau;
-    let m = Nystrom::dprkn6();
+    let m = read_nystrom("examples/methods/dprkn6.toml").unwrap();
     let square: Vec<Vec<f64>> = (0..6)
         .map(|i| {
             (0..6)
@@ -316,32 +316,69 @@ fn dprkn6_adapts_its_step_to_the_tolerance() {
     assert!(at(1e-10) < 1e-10, "{points:?}");
 }
 
+/// A published pair's `(c, Ā, b̄, b, b̄̂, b̂)`.
+type Pair<'a, const S: usize> = (
+    &'a [f64; S],
+    &'a [[f64; S]; S],
+    &'a [f64; S],
+    &'a [f64; S],
+    &'a [f64; S],
+    &'a [f64; S],
+);
+
+/// Whether a file's method is the published pair: `(c, Ā, b̄, b, b̄̂, b̂)`
+/// entry by entry within `tol`.
+fn is_pair<const S: usize>(
+    file: &steplab::method::Nystrom,
+    (c, a, b_bar, b, b_bar_hat, b_hat): Pair<'_, S>,
+    tol: f64,
+) -> bool {
+    let close = |x: &[f64], y: &[f64]| {
+        x.len() == y.len() && x.iter().zip(y).all(|(x, y)| (x - y).abs() <= tol)
+    };
+    let (hat_bar, hat, _) = file.embedded.as_ref().unwrap();
+    close(&file.c, c)
+        && close(&file.b_bar, b_bar)
+        && close(&file.b, b)
+        && close(hat_bar, b_bar_hat)
+        && close(hat, b_hat)
+        && (0..S).all(|i| close(&file.a_bar[i], &a[i][..i]))
+}
+
 #[test]
-fn the_dprkn6_file_is_the_published_pair() {
-    use steplab::method::{Nystrom, read_nystrom};
-    let file = read_nystrom("examples/methods/dprkn6.toml").unwrap();
-    let built = Nystrom::dprkn6();
+fn the_rkn_pair_files_are_the_published_pairs() {
+    use crate::trees::tableaux::*;
+    use steplab::method::read_nystrom;
+    // DPRKN6 against its closed forms in √8581, DPRKN8 against its fractions.
+    let d6 = read_nystrom("examples/methods/dprkn6.toml").unwrap();
     assert_eq!(
-        (file.order, file.embedded.as_ref().map(|e| e.2)),
+        (d6.order, d6.embedded.as_ref().map(|e| e.2)),
         (Some(6), Some(4))
     );
-    let close = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-16);
-    assert!(
-        close(&file.c, &built.c) && close(&file.b_bar, &built.b_bar) && close(&file.b, &built.b)
+    let (c, a, b_bar, b, b_bar_hat, b_hat) = dprkn6();
+    assert!(is_pair(
+        &d6,
+        (&c, &a, &b_bar, &b, &b_bar_hat, &b_hat),
+        1e-15
+    ));
+    let d8 = read_nystrom("examples/methods/dprkn8.toml").unwrap();
+    let published = (
+        &DPRKN8_C,
+        &DPRKN8_A,
+        &DPRKN8_B_BAR,
+        &DPRKN8_B,
+        &DPRKN8_B_BAR_HAT,
+        &DPRKN8_B_HAT,
     );
-    for (r, s) in file.a_bar.iter().zip(&built.a_bar) {
-        assert!(close(r, s), "{r:?} against {s:?}");
-    }
-    let (fe, be) = (file.embedded.unwrap(), built.embedded.unwrap());
-    assert!(close(&fe.0, &be.0) && close(&fe.1, &be.1));
+    assert!(is_pair(&d8, published, 1e-15));
     // Embedded weights equal to the main ones are refused.
     let text = std::fs::read_to_string("examples/methods/dprkn6.toml").unwrap();
     let start = text.find("b_bar_embedded").unwrap();
     let same = format!(
         "{}b_bar_embedded = {:?}\nb_embedded = {:?}\n",
         &text[..start],
-        built.b_bar,
-        built.b
+        d6.b_bar,
+        d6.b
     );
     let e = steplab::method::parse_nystrom(&same, "same.toml")
         .unwrap_err()

@@ -5,7 +5,7 @@
 //! nodepy's error coefficients of RK4, and the built-in methods' declared
 //! orders.
 
-mod tableaux;
+pub mod tableaux;
 
 use steplab::Integrator;
 use steplab::method::trees::{
