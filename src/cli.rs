@@ -628,7 +628,7 @@ pub struct SimulateArgs {
 #[derive(Debug, Args)]
 pub struct AdaptiveArgs {
     /// Adapt the step to the tolerances, from the method's embedded error
-    /// estimate (dopri5, bs3, rk:FILE.toml with b_embedded, or rkn:FILE.toml
+    /// estimate (dopri5, dop853, bs3, rk:FILE.toml with b_embedded, or rkn:FILE.toml
     /// with b_bar_embedded and b_embedded, e.g. examples/methods/dprkn8.toml). A step is
     /// accepted when the RMS over the components of x and v of
     /// |e_i| / (atol + rtol·max(|q_i|, |q₊_i|)) is at most 1; the next step
@@ -719,7 +719,8 @@ pub struct WorkPrecisionArgs {
     pub studied: StudiedSceneArgs,
     /// Method run with fixed steps, twelve Δt halving by √2 from 4× the
     /// scene's default (repeatable). With neither -m nor --adaptive: every
-    /// built-in method with fixed steps, and dopri5 and bs3 adaptive too.
+    /// built-in method with fixed steps, and the built-in pairs (dopri5,
+    /// dop853, bs3) adaptive too.
     #[arg(long, short, value_name = "M", value_parser = parse_method)]
     pub method: Vec<Method>,
     #[command(flatten)]
@@ -737,7 +738,7 @@ pub struct WorkPrecisionArgs {
 #[derive(Debug, Args)]
 pub struct WorkArgs {
     /// Method run with adaptive steps over the tolerances of --rtol
-    /// (repeatable; it needs an embedded pair: dopri5, bs3, rk:FILE.toml with b_embedded,
+    /// (repeatable; it needs an embedded pair: dopri5, dop853, bs3, rk:FILE.toml with b_embedded,
     /// rkn:FILE.toml with b_bar_embedded and b_embedded).
     #[arg(long, value_name = "M", value_parser = parse_method)]
     pub adaptive: Vec<Method>,

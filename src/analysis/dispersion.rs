@@ -27,6 +27,14 @@
 //! round-off floor, or whose slopes do not settle on an integer, has no order
 //! (`None`); the tests compare both with the closed forms of forward Euler,
 //! the leapfrog, the trapezoidal rule, RK4 and Nyström's fourth-order method.
+//!
+//! **Where the constants stop being exact.** Up to order 6 the constants
+//! agree with the closed forms to 1e-6 (most to 1e-7). An eighth-order method's
+//! lag rises above the round-off floor only from H ≈ 0.5 (dop853's
+//! `6.4e-8·H⁹` from 0.44, its dissipation `2.3e-8·H¹⁰` from 0.53), so its
+//! constants are extrapolated from a few samples in `[0.44, 0.9]`: dop853's
+//! phase constant is read to 1e-4 and its dissipation constant to 3e-2; the
+//! orders are still exact.
 
 use serde::Serialize;
 

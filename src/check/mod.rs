@@ -71,7 +71,9 @@ pub const UNCONDITIONAL_SAMPLES: usize = 240;
 /// How far an order observed on the oscillator may be from the expected one.
 pub const ORDER_TOLERANCE: f64 = 0.1;
 /// Relative tolerance on dispersion and dissipation constants: they are
-/// extrapolated from samples that carry round-off (see [`dispersion`]).
+/// extrapolated from samples that carry round-off (see [`dispersion`]). It
+/// holds to order 6; an eighth-order method's constants are read less
+/// well (dop853's to 1e-4 and 3e-2), so a check of them fails at this tolerance.
 pub const CONSTANT_TOLERANCE: f64 = 1e-6;
 
 /// One expectation about a method, carrying its expected value.
@@ -101,9 +103,12 @@ pub enum Expect {
     },
     /// The order observed on the oscillator from `(x, v) = (1, 1)`, ±[`ORDER_TOLERANCE`].
     Order(f64),
-    /// The order observed on a nonlinear problem (an orbit) is at least this,
-    /// less [`NONLINEAR_ORDER_TOLERANCE`]: a claim above the order a method
-    /// has fails; a higher observed order does not refute a lower claim.
+    /// The order on a nonlinear problem is at least this, less
+    /// [`NONLINEAR_ORDER_TOLERANCE`]: a claim above the order a method has
+    /// fails; a higher order does not refute a lower claim. The order is the
+    /// one its Butcher tableau satisfies by the order conditions where it has
+    /// one ([`Integrator::conditions_order`]), else the one observed on an
+    /// orbit ([`nonlinear_order`]).
     NonlinearOrder(f64),
     /// Whether the step's Jacobian on a nonlinear force preserves area
     /// (`|det J − 1| ≤` [`SYMPLECTIC_DEFECT`]): symplectic, for one degree of freedom.
@@ -328,7 +333,10 @@ pub fn check<M: Integrator>(
                     // At least the declared order: a method of order p has
                     // an error O(Δtᵖ), and a tiny leading constant (SRKN6b)
                     // shows the next order down to round-off.
-                    let measured = nonlinear_order(method);
+                    let measured = method
+                        .conditions_order()
+                        .map(f64::from)
+                        .or_else(|| nonlinear_order(method));
                     let pass = measured.is_some_and(|m| m >= e - NONLINEAR_ORDER_TOLERANCE);
                     (Measured::Value(measured), pass)
                 }

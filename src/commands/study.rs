@@ -3,7 +3,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use crate::method::Method;
+use crate::method::{Integrator, Method};
 use crate::plot::{Peers, StudyOptions, WorkStudy, convergence_plot};
 use crate::scene::{CostKind, ErrorKind, PeerSet, ROUND_OFF, WorkPoint, parse_peers};
 
@@ -17,7 +17,10 @@ pub fn work_precision(a: WorkPrecisionArgs, out: &mut impl Write) -> Result<(), 
     let t_end = a.t_end.unwrap_or_else(|| scene.study_time());
     let mut options = study_options(&a.work)?;
     let fixed = if a.method.is_empty() && options.adaptive.is_empty() {
-        options.adaptive = vec![Method::Dopri5, Method::Bs3];
+        options.adaptive = Method::builtin()
+            .into_iter()
+            .filter(|m| m.embedded_order().is_some())
+            .collect();
         Method::builtin()
     } else {
         a.method.clone()

@@ -382,6 +382,13 @@ pub const CATALOGUE: &[Entry] = &[
         "Dormand and Prince 1980, J. Comput. Appl. Math. 6",
     ),
     single(
+        "dop853",
+        "runge-kutta",
+        |_| Method::Tableau(Arc::new(Tableau::dop853())),
+        false,
+        "Prince and Dormand 1981, J. Comput. Appl. Math. 7; Hairer, Nørsett and Wanner, Solving ODEs I, §II.10",
+    ),
+    single(
         "bs3",
         "runge-kutta",
         |_| Method::Bs3,

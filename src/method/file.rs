@@ -346,6 +346,7 @@ pub fn parse_tableau(text: &str, path: &str) -> Result<Tableau, SpecError> {
         b,
         c,
         b_embedded,
+        b_stretch: None,
     })
 }
 

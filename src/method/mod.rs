@@ -17,6 +17,7 @@
 mod alpha;
 mod bathe;
 pub mod catalogue;
+mod dop853;
 mod file;
 mod implicit;
 mod multistep;
@@ -53,6 +54,28 @@ pub use symplectic::{Leapfrog, SymplecticEuler};
 pub use wilson::WilsonTheta;
 
 use crate::model::{Force, StepError, Vector};
+
+/// The error estimate of one step, from the step's own stages
+/// ([`Integrator::step_with_error`]); an adaptive run judges it in its
+/// mixed-tolerance norm (`steplab::scene::estimate_norm`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum ErrorEstimate<V> {
+    /// `(x₊ − x̂₊, v₊ − v̂₊)`: the difference to an embedded solution of
+    /// lower order `q`, O(Δt^(q+1)). Judged as its norm `‖e‖`.
+    Embedded(V, V),
+    /// Hairer's estimate for DOP853 (Hairer, Nørsett and Wanner I, §II.10;
+    /// scipy's `DOP853`): the differences `e₅ = high` and `e₃ = low` to
+    /// embedded solutions of orders 5 and 3, judged as
+    /// `‖e₅‖² / √(‖e₅‖² + 0.01·‖e₃‖²)`. For small steps that is
+    /// `10·‖e₅‖²/‖e₃‖²`, O(Δt⁸) like the eighth-order step's own error, so
+    /// the controller may take steps as long as the method's order allows.
+    Stretched {
+        /// The difference to the fifth-order solution.
+        high: (V, V),
+        /// The difference to the third-order solution.
+        low: (V, V),
+    },
+}
 
 /// How many vectors a method may carry beyond `(x, v)` (see [`State::carried`]).
 pub const MAX_CARRIED: usize = 2;
@@ -307,22 +330,34 @@ pub trait Integrator: Sync {
         dt: f64,
     ) -> Result<(), StepError>;
 
-    /// The order of the embedded solution, for a method that estimates its
-    /// own error (an embedded Runge–Kutta pair): what an adaptive step-size
-    /// controller needs. `None` for every other method.
+    /// For a method that estimates its own error (an embedded pair), the
+    /// order `q` of its estimate: the estimate is O(Δt^(q+1)), which sets an
+    /// adaptive controller's exponent. For an embedded solution of order `q`
+    /// that is `q`; for DOP853's stretched estimate ([`ErrorEstimate::Stretched`])
+    /// it is 7. `None` for every other method.
     fn embedded_order(&self) -> Option<u32> {
         None
     }
 
-    /// [`step`](Self::step), also returning the embedded error estimate
-    /// `(x₊ − x̂₊, v₊ − v̂₊)` from the same stages where the method has one
-    /// ([`embedded_order`](Self::embedded_order) is `Some`); `None` otherwise.
+    /// For a method given by a Butcher tableau, the order its coefficients
+    /// satisfy by the order conditions of the rooted trees ([`trees`]),
+    /// which hold for every force; `None` for a method known only by its
+    /// step. `check` takes it, where there is one, for the order on a
+    /// nonlinear problem, which an eighth-order method shows on an orbit
+    /// only at errors within a few digits of round-off.
+    fn conditions_order(&self) -> Option<u32> {
+        None
+    }
+
+    /// [`step`](Self::step), also returning the error estimate from the same
+    /// stages where the method has one ([`embedded_order`](Self::embedded_order)
+    /// is `Some`); `None` otherwise.
     fn step_with_error<V: Vector, F: Force<V>>(
         &self,
         force: &F,
         state: &mut State<V>,
         dt: f64,
-    ) -> Result<Option<(V, V)>, StepError> {
+    ) -> Result<Option<ErrorEstimate<V>>, StepError> {
         self.step(force, state, dt).map(|()| None)
     }
 
@@ -495,8 +530,12 @@ impl Integrator for Method {
         force: &F,
         state: &mut State<V>,
         dt: f64,
-    ) -> Result<Option<(V, V)>, StepError> {
+    ) -> Result<Option<ErrorEstimate<V>>, StepError> {
         with_method!(self, m => m.step_with_error(force, state, dt))
+    }
+
+    fn conditions_order(&self) -> Option<u32> {
+        with_method!(self, m => m.conditions_order())
     }
 }
 

@@ -17,7 +17,7 @@
 //! a velocity-dependent force and three without (the special form for
 //! `x'' = a(x)`).
 
-use super::{Integrator, MethodInfo, Solve, State};
+use super::{ErrorEstimate, Integrator, MethodInfo, Solve, State};
 use crate::model::{Force, StepError, Vector};
 
 /// An embedded solution's position and velocity weights `(b̄̂, b̂)` and its order.
@@ -196,7 +196,7 @@ impl Integrator for Nystrom {
         force: &F,
         state: &mut State<V>,
         dt: f64,
-    ) -> Result<Option<(V, V)>, StepError> {
+    ) -> Result<Option<ErrorEstimate<V>>, StepError> {
         let k = self.stages(force, state, dt)?;
         let error = self.embedded.as_ref().map(|(b_bar_hat, b_hat, _)| {
             let mut x = state.x.zeros_like();
@@ -205,7 +205,7 @@ impl Integrator for Nystrom {
                 x.axpy((self.b_bar[i] - b_bar_hat[i]) * dt * dt, ki);
                 v.axpy((self.b[i] - b_hat[i]) * dt, ki);
             }
-            (x, v)
+            ErrorEstimate::Embedded(x, v)
         });
         self.finish(force, state, dt, &k);
         Ok(error)

@@ -10,7 +10,7 @@
 
 use super::newton::{ImplicitStage, coupled_stages};
 use super::trees;
-use super::{Integrator, MethodInfo, Solve, State};
+use super::{ErrorEstimate, Integrator, MethodInfo, Solve, State};
 use crate::model::{Force, StepError, Vector, filled};
 
 /// An explicit Runge–Kutta method with `S` stages, given by its Butcher tableau.
@@ -178,7 +178,7 @@ impl<const S: usize> ExplicitRk<S> {
         force: &F,
         state: &mut State<V>,
         dt: f64,
-        error: &mut Option<(V, V)>,
+        error: &mut Option<ErrorEstimate<V>>,
     ) -> Result<(), StepError> {
         const { assert!(S <= 7, "the stages are unrolled up to seven") };
         // k_i = (kx_i, kv_i) = (v_i, a(x_i, v_i)).
@@ -218,7 +218,8 @@ impl<const S: usize> ExplicitRk<S> {
             advance(state, &self.b, &kx, &kv, dt);
         }
         if ESTIMATE && let Some(e) = &self.embedded {
-            *error = Some(embedded_error(&self.b, &e.b, &kx, &kv, dt));
+            let (x, v) = embedded_error(&self.b, &e.b, &kx, &kv, dt);
+            *error = Some(ErrorEstimate::Embedded(x, v));
         }
         Ok(())
     }
@@ -272,13 +273,19 @@ impl<const S: usize> Integrator for ExplicitRk<S> {
         self.embedded.map(|e| e.order)
     }
 
+    fn conditions_order(&self) -> Option<u32> {
+        trees::ButcherTableau::new(&self.a, &self.b, &self.c)
+            .ok()
+            .map(|t| t.order())
+    }
+
     #[inline(always)]
     fn step_with_error<V: Vector, F: Force<V>>(
         &self,
         force: &F,
         state: &mut State<V>,
         dt: f64,
-    ) -> Result<Option<(V, V)>, StepError> {
+    ) -> Result<Option<ErrorEstimate<V>>, StepError> {
         let mut error = None;
         self.advance_estimating::<true, V, F>(force, state, dt, &mut error)?;
         Ok(error)
@@ -335,13 +342,17 @@ impl<T: BuiltinTableau<S>, const S: usize> Integrator for Builtin<T, S> {
         Self::TABLEAU.embedded_order()
     }
 
+    fn conditions_order(&self) -> Option<u32> {
+        Self::TABLEAU.conditions_order()
+    }
+
     #[inline(always)]
     fn step_with_error<V: Vector, F: Force<V>>(
         &self,
         force: &F,
         state: &mut State<V>,
         dt: f64,
-    ) -> Result<Option<(V, V)>, StepError> {
+    ) -> Result<Option<ErrorEstimate<V>>, StepError> {
         Self::TABLEAU.step_with_error(force, state, dt)
     }
 }
@@ -432,6 +443,10 @@ pub struct Tableau {
     pub c: Vec<f64>,
     /// Weights of an embedded solution of another order, where given.
     pub b_embedded: Option<Vec<f64>>,
+    /// With `b_embedded`, the weights of a second embedded solution of lower
+    /// order still, which stretches the estimate as DOP853's does
+    /// ([`ErrorEstimate::Stretched`]); `None` for an ordinary pair.
+    pub b_stretch: Option<Vec<f64>>,
 }
 
 impl Tableau {
@@ -446,6 +461,7 @@ impl Tableau {
             b: vec![1.0],
             c: vec![0.5],
             b_embedded: None,
+            b_stretch: None,
         }
     }
 
@@ -461,6 +477,7 @@ impl Tableau {
             b: vec![0.5, 0.5],
             c: vec![0.5 - r, 0.5 + r],
             b_embedded: None,
+            b_stretch: None,
         }
     }
 
@@ -499,8 +516,9 @@ impl Tableau {
     }
 
     /// The order of the embedded solution (its weights `b̂` in the order
-    /// conditions with this `a`), where the tableau has one.
-    pub fn embedded_order(&self) -> Option<u32> {
+    /// conditions with this `a`), where the tableau has one. The estimate's
+    /// order ([`Integrator::embedded_order`]) differs where `b_stretch` is given.
+    pub fn embedded_solution_order(&self) -> Option<u32> {
         let e = self.b_embedded.as_deref()?;
         Some(self.conditions().map_or(0, |t| t.order_of_weights(e)))
     }
@@ -537,8 +555,21 @@ impl Integrator for Tableau {
         self.advance_estimating::<false, V, F>(force, state, dt, &mut None)
     }
 
+    /// The embedded solution's order `q`; with a stretching solution of
+    /// order `r`, `2q − r`, since `‖e_q‖²/‖e_r‖` is O(Δt^(2(q+1) − (r+1))).
     fn embedded_order(&self) -> Option<u32> {
-        Tableau::embedded_order(self)
+        let high = self.embedded_solution_order()?;
+        Some(match &self.b_stretch {
+            Some(low) => {
+                let low = self.conditions().map_or(0, |t| t.order_of_weights(low));
+                (2 * high).saturating_sub(low)
+            }
+            None => high,
+        })
+    }
+
+    fn conditions_order(&self) -> Option<u32> {
+        self.conditions().map(|t| t.order())
     }
 
     fn step_with_error<V: Vector, F: Force<V>>(
@@ -546,7 +577,7 @@ impl Integrator for Tableau {
         force: &F,
         state: &mut State<V>,
         dt: f64,
-    ) -> Result<Option<(V, V)>, StepError> {
+    ) -> Result<Option<ErrorEstimate<V>>, StepError> {
         let mut error = None;
         self.advance_estimating::<true, V, F>(force, state, dt, &mut error)?;
         Ok(error)
@@ -572,7 +603,7 @@ impl Tableau {
         force: &F,
         state: &mut State<V>,
         dt: f64,
-        error: &mut Option<(V, V)>,
+        error: &mut Option<ErrorEstimate<V>>,
     ) -> Result<(), StepError> {
         let structure = self.structure();
         let coupled = structure == Structure::FullyImplicit;
@@ -607,14 +638,21 @@ impl Tableau {
         force: &F,
         state: &mut State<V>,
         dt: f64,
-        error: &mut Option<(V, V)>,
+        error: &mut Option<ErrorEstimate<V>>,
         structure: Structure,
     ) -> Result<(), StepError> {
         let s = if N == 0 { self.b.len() } else { N };
         let (a, b, c) = (&self.a[..s], &self.b[..s], &self.c[..s]);
         let mut estimate = |kx: &[V], kv: &[V]| {
             if ESTIMATE && let Some(e) = &self.b_embedded {
-                *error = Some(embedded_error(b, e, kx, kv, dt));
+                let high = embedded_error(b, e, kx, kv, dt);
+                *error = Some(match &self.b_stretch {
+                    Some(low) => ErrorEstimate::Stretched {
+                        high,
+                        low: embedded_error(b, low, kx, kv, dt),
+                    },
+                    None => ErrorEstimate::Embedded(high.0, high.1),
+                });
             }
         };
         // Reused only when explicit: an implicit stage's force is Newton's

@@ -80,7 +80,7 @@ fn build(request: &Request) -> Result<Plot, PlotError> {
     let methods = request.methods_or(default_methods);
     if let Some(m) = methods.iter().find(|m| m.embedded_order().is_none()) {
         return Err(PlotError(format!(
-            "-m {m}: {m} has no embedded error estimate to control its steps: choose dopri5, bs3 or a tableau file with b_embedded (e.g. rk:examples/methods/rk4-embedded.toml)"
+            "-m {m}: {m} has no embedded error estimate to control its steps: choose dopri5, dop853, bs3 or a tableau file with b_embedded (e.g. rk:examples/methods/rk4-embedded.toml)"
         )));
     }
     let scene = BuiltinScene::Oscillator(Oscillator::new(k, d));

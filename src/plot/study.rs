@@ -204,7 +204,7 @@ impl WorkStudy {
             .find(|m| m.embedded_order().is_none())
         {
             return Err(PlotError(format!(
-                "--adaptive {m}: {m} has no embedded error estimate: choose dopri5, bs3 or a tableau file with b_embedded (e.g. rk:examples/methods/rk4-embedded.toml), or pass it with -m for fixed steps"
+                "--adaptive {m}: {m} has no embedded error estimate: choose dopri5, dop853, bs3 or a tableau file with b_embedded (e.g. rk:examples/methods/rk4-embedded.toml), or pass it with -m for fixed steps"
             )));
         }
         if let Some(p) = &self.options.peers {

@@ -10,11 +10,12 @@ mod index;
 use std::fs;
 use std::io;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use rayon::prelude::*;
 
 use crate::analysis::{LimitOptions, Limits, is_first_order, limits};
-use crate::method::{Integrator, Method, XV};
+use crate::method::{Integrator, Method, Tableau, XV, parse_nystrom};
 use crate::plot::{self, Kind, Peers, Request, StudyOptions, XQuantity};
 use crate::scene::{BuiltinScene, ErrorKind, Orbit, Oscillator, PeerSet, Pendulum, parse_peers};
 
@@ -396,6 +397,19 @@ fn embedded(methods: Vec<Method>) -> Vec<Method> {
         .collect()
 }
 
+/// DPRKN8 as `examples/methods/dprkn8.toml` gives it: the orbit's
+/// work–precision figure draws it beside DOP853. It is no built-in: a
+/// special-form RKN method cannot step a velocity-dependent force, so it has
+/// no damped limits for the figures that draw every method.
+const DPRKN8: &str = include_str!("../../examples/methods/dprkn8.toml");
+
+/// The RKN pair of [`DPRKN8`].
+fn dprkn8() -> Method {
+    let method = parse_nystrom(DPRKN8, "examples/methods/dprkn8.toml")
+        .expect("the committed example parses");
+    Method::Nystrom(Arc::new(method))
+}
+
 /// Fixed and adaptive steps on the orbit beside the committed peers, at
 /// their eccentricity and span.
 fn adaptive_orbit_entry(options: &ReportOptions, base: &Request) -> Entry {
@@ -405,7 +419,15 @@ fn adaptive_orbit_entry(options: &ReportOptions, base: &Request) -> Entry {
         scene: Some(BuiltinScene::Orbit(Orbit::new(peers.eccentricity))),
         t_end: Some(peers.t_end),
         study: StudyOptions {
-            adaptive: embedded(named_or(options, vec![Method::Dopri5, Method::Bs3])),
+            adaptive: embedded(named_or(
+                options,
+                vec![
+                    Method::Dopri5,
+                    Method::Tableau(Arc::new(Tableau::dop853())),
+                    dprkn8(),
+                    Method::Bs3,
+                ],
+            )),
             peers: Some(Peers {
                 file: "data/peers/orbit.csv".into(),
                 set: peers,

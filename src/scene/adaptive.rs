@@ -1,5 +1,6 @@
 //! Adaptive steps for methods that estimate their own error (embedded
-//! Runge–Kutta pairs: `dopri5`, `bs3`, any `rk:FILE.toml` with `b_embedded`).
+//! Runge–Kutta pairs: `dopri5`, `dop853`, `bs3`, any `rk:FILE.toml` with `b_embedded`,
+//! RKN pairs `rkn:FILE.toml` with `b_bar_embedded` and `b_embedded`).
 //!
 //! Each attempted step runs the method's own step code
 //! ([`Integrator::step_with_error`]), which also returns the embedded error
@@ -20,7 +21,7 @@ use serde::Serialize;
 
 use super::trajectory::Sampler;
 use super::{Run, RunCounts, Scene, Watch};
-use crate::method::{Integrator, State};
+use crate::method::{ErrorEstimate, Integrator, State};
 use crate::model::{Force, Vector};
 
 /// The default largest number of attempted steps (accepted and rejected) of an adaptive run.
@@ -142,7 +143,7 @@ impl fmt::Display for AdaptiveError {
         match self {
             AdaptiveError::NoEstimate(method) => write!(
                 f,
-                "{method} has no embedded error estimate to adapt its step: choose dopri5, bs3, a tableau file with b_embedded (e.g. rk:examples/methods/rk4-embedded.toml) or an RKN pair (rkn:examples/methods/dprkn8.toml), or drop --adaptive"
+                "{method} has no embedded error estimate to adapt its step: choose dopri5, dop853, bs3, a tableau file with b_embedded (e.g. rk:examples/methods/rk4-embedded.toml) or an RKN pair (rkn:examples/methods/dprkn8.toml), or drop --adaptive"
             ),
             AdaptiveError::Invalid(m) => f.write_str(m),
             AdaptiveError::TooManySteps {
@@ -206,17 +207,25 @@ pub const NORM: &str =
 ///
 /// `Δt₊ = Δt · clamp(0.9 · err^(−0.7/k) · err_prev^(0.4/k), 0.2, 5)`,
 ///
-/// with `k` one more than the lower order of the pair and `err_prev` the
+/// with `k` one more than the order of the estimate and `err_prev` the
 /// previous accepted step's error (at least 1e-4; 1 before the first). The
 /// `err_prev` term damps the oscillation of accepted and rejected steps that a
 /// pure `err^(−1/k)` controller falls into where stability, not accuracy,
 /// limits the step. After a rejection the step shrinks by
 /// `clamp(0.9·err^(−1/k), 0.2, 1)` and the next accepted step may not grow.
+///
+/// DOP853's stretched estimate runs with the pure controller
+/// `0.9·err^(−1/k)` instead ([`PiController::integral`]), the default of
+/// Hairer's `dop853.f` (β = 0) and scipy's: the PI gains aim each step at an
+/// error of `0.9^(k/0.3)`, 0.06 for `k = 8`, and on the ten-orbit Kepler
+/// scene cost that pair a sixth more evaluations at equal final error.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PiController {
     k: f64,
-    /// `ln err_prev`, kept from the previous accepted step: one `ln` and one
-    /// `exp` per step instead of two `powf` (a fifth of a step's time on the orbit).
+    /// The gains `α` and `β` of `err^(−α/k)·err_prev^(β/k)`.
+    gains: (f64, f64),
+    /// `ln err_prev`, kept from the previous accepted step, so that a step
+    /// costs one `ln` and one `exp`, not two `powf`.
     ln_err_prev: f64,
     rejected_last: bool,
 }
@@ -229,10 +238,30 @@ impl PiController {
     /// The most a step may grow at once.
     pub const MAX_FACTOR: f64 = 5.0;
 
-    /// For a pair whose lower order is `q`: `k = q + 1`.
-    pub fn new(lower_order: u32) -> Self {
+    /// The PI controller for an estimate of order `q`: `k = q + 1`.
+    pub fn new(estimate_order: u32) -> Self {
+        Self::with_gains(estimate_order, (0.7, 0.4))
+    }
+
+    /// The pure controller `0.9·err^(−1/k)` (no `err_prev` term) for an
+    /// estimate of order `q`, `k = q + 1`, with the same clamps.
+    pub fn integral(estimate_order: u32) -> Self {
+        Self::with_gains(estimate_order, (1.0, 0.0))
+    }
+
+    /// The controller that suits `estimate`: [`PiController::integral`] for a
+    /// stretched estimate, [`PiController::new`] otherwise.
+    pub fn for_estimate<V>(estimate: &ErrorEstimate<V>, estimate_order: u32) -> Self {
+        match estimate {
+            ErrorEstimate::Embedded(..) => Self::new(estimate_order),
+            ErrorEstimate::Stretched { .. } => Self::integral(estimate_order),
+        }
+    }
+
+    fn with_gains(estimate_order: u32, gains: (f64, f64)) -> Self {
         PiController {
-            k: f64::from(lower_order + 1),
+            k: f64::from(estimate_order + 1),
+            gains,
             ln_err_prev: 0.0,
             rejected_last: false,
         }
@@ -244,7 +273,8 @@ impl PiController {
     pub fn judge(&mut self, dt: f64, err: f64) -> (bool, f64) {
         if err <= 1.0 {
             let ln_err = math::ln(err);
-            let pi = Self::SAFETY * math::exp((0.4 * self.ln_err_prev - 0.7 * ln_err) / self.k);
+            let (alpha, beta) = self.gains;
+            let pi = Self::SAFETY * math::exp((beta * self.ln_err_prev - alpha * ln_err) / self.k);
             let mut factor = pi.clamp(Self::MIN_FACTOR, Self::MAX_FACTOR);
             if self.rejected_last {
                 factor = factor.min(1.0);
@@ -266,10 +296,16 @@ impl PiController {
 
     /// What [`StepControl::controller`] says.
     pub fn describe(&self) -> String {
-        format!(
-            "PI (Gustafsson): dt·clamp(0.9·err^(-0.7/{k})·err_prev^(0.4/{k}), 0.2, 5), k = {k}",
-            k = self.k
-        )
+        match self.gains {
+            (1.0, 0.0) => format!(
+                "I (Hairer's dop853): dt·clamp(0.9·err^(-1/{k}), 0.2, 5), k = {k}",
+                k = self.k
+            ),
+            (alpha, beta) => format!(
+                "PI (Gustafsson): dt·clamp(0.9·err^(-{alpha}/{k})·err_prev^({beta}/{k}), 0.2, 5), k = {k}",
+                k = self.k
+            ),
+        }
     }
 }
 
@@ -290,6 +326,33 @@ pub fn error_norm<V: Vector>(
         }
     }
     (sum / (2 * ex.dim()) as f64).sqrt()
+}
+
+/// `err` of a step from `before` to `after` with the method's own error
+/// estimate: [`error_norm`] of an embedded difference, and for DOP853's
+/// stretched estimate `err₅² / √(err₅² + 0.01·err₃²)` of the two differences'
+/// norms (Hairer's `dop853.f`; scipy's `DOP853` computes the same).
+pub fn estimate_norm<V: Vector>(
+    estimate: &ErrorEstimate<V>,
+    before: (&V, &V),
+    after: (&V, &V),
+    rtol: f64,
+    atol: f64,
+) -> f64 {
+    let norm = |(ex, ev): &(V, V)| error_norm((ex, ev), before, after, rtol, atol);
+    match estimate {
+        ErrorEstimate::Embedded(ex, ev) => error_norm((ex, ev), before, after, rtol, atol),
+        ErrorEstimate::Stretched { high, low } => {
+            let (high, low) = (norm(high), norm(low));
+            let denominator = high * high + 0.01 * low * low;
+            // Both zero: an exact step.
+            if denominator == 0.0 {
+                0.0
+            } else {
+                high * high / denominator.sqrt()
+            }
+        }
+    }
 }
 
 /// `√((1/n)·Σ (p_i / (atol + rtol·|y_i|))²)` over the components of two pairs.
@@ -357,13 +420,15 @@ fn drive<V: Vector, F: Force<V>, M: Integrator>(
         .embedded_order()
         .ok_or_else(|| AdaptiveError::NoEstimate(method.info().name))?;
     let lower = method.info().order.map_or(lower, |p| p.min(lower));
-    let mut controller = PiController::new(lower);
+    // Chosen by the first estimate ([`PiController::for_estimate`]).
+    let mut controller = None;
+    let k = f64::from(lower + 1);
     let most = o.max_dt.unwrap_or(f64::INFINITY).min(o.t_end);
     let mut state = method.start(force, x0, v0, 0.0, o.first_dt.unwrap_or(most));
     let mut dt = match o.first_dt {
         Some(h) => h.min(most),
         // The estimate, but no smaller than the smallest step allowed.
-        None => starting_step(force, &mut state, controller.k, o, most)
+        None => starting_step(force, &mut state, k, o, most)
             .max(o.min_dt.unwrap_or(0.0))
             .min(most),
     };
@@ -389,18 +454,23 @@ fn drive<V: Vector, F: Force<V>, M: Integrator>(
         }
         let before = state.clone();
         let err = match method.step_with_error(force, &mut state, h) {
-            Ok(Some((ex, ev))) => error_norm(
-                (&ex, &ev),
-                (&before.x, &before.v),
-                (&state.x, &state.v),
-                o.rtol,
-                o.atol,
-            ),
+            Ok(Some(estimate)) => {
+                controller.get_or_insert_with(|| PiController::for_estimate(&estimate, lower));
+                estimate_norm(
+                    &estimate,
+                    (&before.x, &before.v),
+                    (&state.x, &state.v),
+                    o.rtol,
+                    o.atol,
+                )
+            }
             Ok(None) => return Err(AdaptiveError::NoEstimate(method.info().name)),
             // A failed step (Newton did not converge) is retried smaller.
             Err(_) => f64::INFINITY,
         };
-        let (ok, next) = controller.judge(h, err);
+        let (ok, next) = controller
+            .get_or_insert_with(|| PiController::new(lower))
+            .judge(h, err);
         attempt(StepRecord {
             t,
             dt: h,
@@ -426,7 +496,7 @@ fn drive<V: Vector, F: Force<V>, M: Integrator>(
         accepted,
         rejected,
         first_dt,
-        controller,
+        controller: controller.unwrap_or_else(|| PiController::new(lower)),
     })
 }
 

@@ -22,7 +22,7 @@ use serde::Serialize;
 
 pub use adaptive::{
     AdaptiveError, AdaptiveOptions, MAX_STEPS, MIN_RTOL, PiController, StepControl, StepRecord,
-    error_norm, run_adaptive, time_adaptive,
+    error_norm, estimate_norm, run_adaptive, time_adaptive,
 };
 pub use builtin::{BuiltinScene, EXACT_SCENE_NAMES, SCENE_NAMES};
 pub use chain::{Chain, ChainForce, step_limit as chain_step_limit};

@@ -5,10 +5,10 @@
 
 use num_complex::Complex64;
 use steplab::analysis::{Limit, LimitOptions};
-use steplab::method::{Integrator, Method};
+use steplab::method::{ErrorEstimate, Integrator, Method};
 use steplab::model::LinearForce;
 use steplab::scene::{
-    AdaptiveOptions, BuiltinScene, Orbit, Oscillator, StepRecord, run, run_adaptive,
+    AdaptiveOptions, BuiltinScene, Orbit, Oscillator, StepRecord, estimate_norm, run, run_adaptive,
 };
 
 use crate::common::{root, taylor};
@@ -86,10 +86,11 @@ fn the_stability_polynomials_from_the_steps_are_the_published_ones() {
 fn one_step(method: &Method, h: f64) -> ([f64; 2], [f64; 2], [f64; 2]) {
     let force = LinearForce::spring(1.0, 0.0);
     let mut state = method.start(&force, 1.0, 1.0, 0.0, h);
-    let (ex, ev) = method
-        .step_with_error(&force, &mut state, h)
-        .unwrap()
-        .unwrap();
+    let Some(ErrorEstimate::Embedded(ex, ev)) =
+        method.step_with_error(&force, &mut state, h).unwrap()
+    else {
+        panic!("{} has an embedded estimate", method.name())
+    };
     let (s, c) = h.sin_cos();
     ([state.x, state.v], [ex, ev], [c + s, c - s])
 }
@@ -129,11 +130,112 @@ fn the_error_estimate_is_the_local_error_of_the_embedded_solution() {
 fn first_same_as_last_pairs_cost_one_evaluation_less_per_step() {
     let orbit = Orbit::default();
     // The first step evaluates every stage; each later one reuses the last stage.
-    for (spec, per_step) in [("dopri5", 6), ("bs3", 3), (RK4_EMBEDDED, 4), ("rk4", 4)] {
+    for (spec, per_step) in [
+        ("dopri5", 6),
+        ("dop853", 12),
+        ("bs3", 3),
+        (RK4_EMBEDDED, 4),
+        ("rk4", 4),
+    ] {
         let r = run(&orbit, &m(spec), 0.01, 100);
         let first = if spec == "rk4" { 0 } else { 1 };
         assert_eq!(r.force_evaluations, 100 * per_step + first, "{spec}");
     }
+}
+
+#[test]
+fn dop853_is_the_published_tableau_with_its_last_stage_reused() {
+    use crate::trees::tableaux::{DOP853_A, DOP853_B, DOP853_B3, DOP853_C, DOP853_E5};
+    let Method::Tableau(d) = m("dop853") else {
+        panic!("dop853 is a tableau")
+    };
+    // Twelve stages and a thirteenth at the new point whose row is b.
+    assert_eq!((d.a.len(), d.b.len(), d.c.len()), (13, 13, 13));
+    let close = |ours: &[f64], theirs: &[f64], what: &str| {
+        assert_eq!(ours.len(), theirs.len() + 1);
+        for (j, (x, y)) in ours.iter().zip(theirs).enumerate() {
+            assert!(
+                (x - y).abs() <= 1e-15 * y.abs().max(1.0),
+                "{what}[{j}]: {x} against {y}"
+            );
+        }
+        assert_eq!(ours[12], 0.0, "{what}[12]");
+    };
+    for (i, row) in DOP853_A.iter().enumerate() {
+        close(&d.a[i], row, &format!("a[{i}]"));
+    }
+    close(&d.a[12], &DOP853_B, "a[12]");
+    close(&d.b, &DOP853_B, "b");
+    for (j, (x, y)) in d.c.iter().zip(DOP853_C).enumerate() {
+        assert!((x - y).abs() <= 1e-15, "c[{j}]: {x} against {y}");
+    }
+    assert_eq!(d.c[12], 1.0);
+    let b5: Vec<f64> = DOP853_B.iter().zip(DOP853_E5).map(|(b, e)| b - e).collect();
+    close(d.b_embedded.as_ref().unwrap(), &b5, "b_embedded");
+    close(d.b_stretch.as_ref().unwrap(), &DOP853_B3, "b_stretch");
+}
+
+#[test]
+fn dop853s_stretched_estimate_shrinks_as_its_eighth_order_error() {
+    let method = m("dop853");
+    // ‖e₅‖²/‖e₃‖ is O(h^(2·6 − 4)) = O(h⁸): the order the controller is told.
+    assert_eq!(method.embedded_order(), Some(7));
+    let force = LinearForce::spring(1.0, 0.0);
+    let parts = |h: f64| {
+        let mut state = method.start(&force, 1.0, 1.0, 0.0, h);
+        let Some(ErrorEstimate::Stretched { high, low }) =
+            method.step_with_error(&force, &mut state, h).unwrap()
+        else {
+            panic!("dop853 stretches its estimate")
+        };
+        let before = (&1.0, &1.0);
+        let after = (&state.x, &state.v);
+        let estimate = ErrorEstimate::Stretched { high, low };
+        (
+            high.0.hypot(high.1),
+            low.0.hypot(low.1),
+            estimate_norm(&estimate, before, after, 1.0, 0.0),
+        )
+    };
+    let (big, small) = (parts(0.2), parts(0.1));
+    for (what, ratio, slope) in [
+        ("e₅", big.0 / small.0, 6.0),
+        ("e₃", big.1 / small.1, 4.0),
+        ("err", big.2 / small.2, 8.0),
+    ] {
+        let observed = ratio.log2();
+        assert!(
+            (observed - slope).abs() < 0.15,
+            "{what} shrinks as h^{observed}, not h^{slope}"
+        );
+    }
+    // The combination by its definition: err = err₅²/√(err₅² + 0.01·err₃²)
+    // in the rms norm of the two components (here scaled by |q| alone).
+    let estimate = ErrorEstimate::Stretched {
+        high: (3.0, 4.0),
+        low: (0.0, 0.0),
+    };
+    let got = estimate_norm(&estimate, (&1.0, &1.0), (&1.0, &1.0), 1.0, 0.0);
+    assert!((got - 12.5f64.sqrt()).abs() < 1e-15 * got, "{got}");
+    let estimate = ErrorEstimate::Stretched {
+        high: (0.0, 0.0),
+        low: (0.0, 0.0),
+    };
+    assert_eq!(
+        estimate_norm(&estimate, (&1.0, &1.0), (&1.0, &1.0), 1.0, 0.0),
+        0.0
+    );
+    let estimate = ErrorEstimate::Stretched {
+        high: (1e-3, 1e-3),
+        low: (1.0, 1.0),
+    };
+    // err₅ = 1e-3, err₃ = 1: 1e-6/√(1e-6 + 0.01).
+    let expected = 1e-6 / (1e-6f64 + 0.01).sqrt();
+    let got = estimate_norm(&estimate, (&1.0, &1.0), (&1.0, &1.0), 1.0, 0.0);
+    assert!(
+        (got - expected).abs() < 1e-15 * expected,
+        "{got} against {expected}"
+    );
 }
 
 fn orbit_run(method: &str, e: f64, rtol: f64) -> (steplab::scene::Run, Vec<StepRecord>) {
@@ -663,6 +765,32 @@ fn the_pi_controller_follows_its_formula() {
     let mut edge = PiController::new(2);
     assert!(edge.judge(0.1, 1.0).0);
     assert!(!edge.judge(0.1, 1.0 + 1e-15).0);
+    // The pure controller of Hairer's dop853 (k = 8): 0.9·err^(−1/8), no
+    // memory of err_prev.
+    let mut i = PiController::integral(7);
+    let (ok, next) = i.judge(0.1, 2f64.powi(-16));
+    assert!(ok && close(next, 0.1 * 0.9 * 4.0), "{next}");
+    let (ok, next) = i.judge(0.1, 2f64.powi(-8));
+    assert!(ok && close(next, 0.1 * 0.9 * 2.0), "{next}");
+    let (ok, next) = i.judge(0.1, 256.0);
+    assert!(!ok && close(next, 0.1 * 0.45), "{next}");
+}
+
+#[test]
+fn the_controller_follows_the_estimate() {
+    for (spec, says) in [
+        (
+            "dop853",
+            "I (Hairer's dop853): dt·clamp(0.9·err^(-1/8), 0.2, 5), k = 8",
+        ),
+        (
+            "dopri5",
+            "PI (Gustafsson): dt·clamp(0.9·err^(-0.7/5)·err_prev^(0.4/5), 0.2, 5), k = 5",
+        ),
+    ] {
+        let (run, _) = orbit_run(spec, 0.6, 1e-6);
+        assert_eq!(run.step_control.unwrap().controller, says, "{spec}");
+    }
 }
 
 #[test]

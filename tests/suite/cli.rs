@@ -476,6 +476,7 @@ fn methods_lists_every_builtin_name() {
             "blanes-moan-srkn6b",
             "nystrom4",
             "dopri5",
+            "dop853",
             "bs3",
         ]
     );

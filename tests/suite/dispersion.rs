@@ -143,22 +143,122 @@ fn symplectic_builtins_do_not_dissipate_and_are_periodic_to_their_limit() {
     }
 }
 
+/// `r_k = bᵀA^{k−1}𝟙` of DOP853's stability polynomial `R(z) = 1 + Σ r_k zᵏ`,
+/// from the suite's own transcription of the published tableau.
+fn dop853_r(k: usize) -> f64 {
+    use crate::trees::tableaux::{DOP853_A, DOP853_B};
+    // A^{k−1}𝟙 by k − 1 products.
+    let mut y = [1.0f64; 12];
+    for _ in 1..k {
+        let mut next = [0.0; 12];
+        for (i, row) in DOP853_A.iter().enumerate() {
+            next[i] = row.iter().zip(&y).map(|(a, y)| a * y).sum();
+        }
+        y = next;
+    }
+    DOP853_B.iter().zip(&y).map(|(b, y)| b * y).sum()
+}
+
+#[test]
+fn dop853s_oscillation_limit_is_where_its_polynomial_leaves_the_unit_circle() {
+    // On a = −Kx an explicit tableau's G has the eigenvalues R(±iΩ): the
+    // limit is the first y > 0 with |R(iy)| = 1, R of degree 12.
+    let modulus = |y: f64| {
+        let (mut re, mut im, mut power) = (1.0, 0.0, num_complex::Complex64::new(1.0, 0.0));
+        for k in 1..=12 {
+            power *= num_complex::Complex64::new(0.0, y);
+            re += dop853_r(k) * power.re;
+            im += dop853_r(k) * power.im;
+        }
+        re.hypot(im)
+    };
+    // Inside the circle from 0.5 (below that 1 − |R| is round-off) to the limit.
+    assert!((1..=11).all(|i| modulus(0.5 * f64::from(i)) < 1.0));
+    let (mut lo, mut hi) = (5.5, 6.5);
+    assert!(modulus(lo) < 1.0 && modulus(hi) > 1.0);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if modulus(mid) < 1.0 {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    let m: Method = "dop853".parse().unwrap();
+    let found = limits(&m, &LimitOptions::default())
+        .omega_stable
+        .value()
+        .unwrap();
+    assert!((found - lo).abs() < 1e-9 * lo, "{found} against {lo}");
+}
+
+#[test]
+fn dop853s_constants_are_its_stability_polynomials_coefficients() {
+    // An explicit tableau of order 8 has R(z) = Σ_{k≤8} zᵏ/k! + Σ_{k>8} r_k zᵏ,
+    // r_k = bᵀA^{k−1}𝟙. With ε_k = r_k − 1/k!, R(z)e^{−z} = 1 + ε₉z⁹ +
+    // (ε₁₀ − ε₉)z¹⁰ + …; at z = iH, z⁹ = iH⁹ turns the phase and z¹⁰ = −H¹⁰
+    // the modulus: φ = −ε₉H⁹ and 1 − ρ = (ε₁₀ − ε₉)H¹⁰. The r_k come from
+    // the suite's own transcription of the published tableau.
+    let r = dop853_r;
+    let factorial = |k: usize| (1..=k).map(|j| j as f64).product::<f64>();
+    for k in 1..=8 {
+        assert!(
+            (r(k) * factorial(k) - 1.0).abs() < 1e-12,
+            "r_{k} = {}",
+            r(k)
+        );
+    }
+    let e9 = r(9) - 1.0 / factorial(9);
+    let e10 = r(10) - 1.0 / factorial(10);
+    let d = of("dop853");
+    assert_eq!(
+        (d.dispersion_order, d.dissipation_order),
+        (Some(8), Some(9))
+    );
+    // A phase of 6e-8·H⁹ rises above the round-off floor (10⁴·16ε) only
+    // from H ≈ 0.44, a dissipation of 2e-8·H¹⁰ from H ≈ 0.53: extrapolated
+    // from there to 0.9, the constants are read to 1e-4 and 3e-2, not to
+    // CONSTANT_TOLERANCE (1e-6) as the lower orders' are (the analysis docs).
+    assert!(
+        !close(d.dispersion_constant, -e9, 1e-6),
+        "read better than stated: tighten"
+    );
+    assert!(
+        close(d.dispersion_constant, -e9, 1e-4),
+        "{d:?} against {}",
+        -e9
+    );
+    assert!(
+        close(d.dissipation_constant, e10 - e9, 3e-2),
+        "{d:?} against {}",
+        e10 - e9
+    );
+}
+
 #[test]
 fn the_constant_predicts_the_phase_at_a_small_step() {
     // Read back through `spectrum`'s period error (θ = H/(1 + e)): at
-    // H = 0.05 the leading term carries the phase lag to within 2 %.
+    // H = 0.05 the leading term carries the phase lag to within 2 %, where
+    // that lag is above the round-off of θ (10⁴·ε·H); dop853's 6e-8·H⁹ is
+    // not, and its constant is held to its closed form above.
     let h = 0.05;
+    let mut unreadable = Vec::new();
     for m in Method::builtin() {
         let d = dispersion(&m).unwrap();
         let (q, c) = (d.dispersion_order.unwrap(), d.dispersion_constant.unwrap());
         let theta = h / (1.0 + spectrum(&m, h, 0.0).unwrap().period_error.unwrap());
         let predicted = c * h.powi(q as i32 + 1);
+        if predicted.abs() < 1e4 * f64::EPSILON * h {
+            unreadable.push(m.name());
+            continue;
+        }
         assert!(
             ((h - theta) - predicted).abs() <= 0.02 * predicted.abs(),
             "{m}: φ = {} against {predicted}",
             h - theta
         );
     }
+    assert_eq!(unreadable, ["dop853"]);
 }
 
 #[test]

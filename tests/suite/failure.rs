@@ -89,10 +89,10 @@ fn oscillator_just_inside_stays_bounded_and_just_outside_grows_as_rho_n() {
         tested += 1;
     }
     assert_eq!(
-        tested, 19,
+        tested, 20,
         "rk3, rk4, symplectic-euler, leapfrog, central-difference, linear-acceleration, fox-goodwin, \
          velocity-verlet, position-verlet, symplectic-euler-b, stormer-verlet, forest-ruth, yoshida4, \
-         yoshida6, pefrl, blanes-moan-srkn6b, nystrom4, dopri5, bs3"
+         yoshida6, pefrl, blanes-moan-srkn6b, nystrom4, dopri5, dop853, bs3"
     );
 }
 
@@ -163,10 +163,10 @@ fn damping_just_inside_decays_and_just_outside_grows() {
         }
     }
     assert_eq!(
-        tested, 17,
+        tested, 18,
         "forward-euler, rk3, rk4, symplectic-euler, leapfrog, velocity-verlet, position-verlet, \
          symplectic-euler-b, stormer-verlet, forest-ruth, yoshida4, yoshida6, pefrl, \
-         blanes-moan-srkn6b, nystrom4, dopri5, bs3"
+         blanes-moan-srkn6b, nystrom4, dopri5, dop853, bs3"
     );
 }
 
@@ -189,6 +189,7 @@ fn a_singular_coupled_newton_system_is_an_error_not_a_nan_state() {
         b: vec![0.5, 0.5],
         c: vec![1.0, 1.0],
         b_embedded: None,
+        b_stretch: None,
     };
     assert_eq!(tableau.structure(), Structure::FullyImplicit);
     for (x, v) in [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)] {

@@ -397,6 +397,8 @@ fn orbit_work(spec: &str) -> Vec<(f64, f64)> {
         "62.83185307179586",
         "--adaptive",
         spec,
+        "--rtol",
+        "1e-3:1e-13",
         "--format",
         "csv",
     ]);
@@ -424,10 +426,9 @@ fn evaluations_at(points: &[(f64, f64)], target: f64) -> f64 {
     (w[0].0.ln() + s * (w[1].0 / w[0].0).ln()).exp()
 }
 
-#[test]
-fn dprkn8_needs_fewer_evaluations_than_scipy_dop853() {
-    // DOP853's counts are scipy's own (data/peers/orbit.csv, measured with
-    // solve_ivp on the same scene); steplab's are its runs here.
+/// scipy DOP853's `(force evaluations, final position error)` on the same
+/// scene: its own counts, measured with `solve_ivp` (data/peers/orbit.csv).
+fn scipy_dop853() -> Vec<(f64, f64)> {
     let peers = std::fs::read_to_string("data/peers/orbit.csv").unwrap();
     let mut rows = csv::Reader::from_reader(peers.as_bytes());
     let header = rows.headers().unwrap().clone();
@@ -437,12 +438,16 @@ fn dprkn8_needs_fewer_evaluations_than_scipy_dop853() {
         col("force_evaluations"),
         col("final_position_error"),
     );
-    let dop853: Vec<(f64, f64)> = rows
-        .records()
+    rows.records()
         .map(|r| r.unwrap())
         .filter(|r| &r[method] == "DOP853")
         .map(|r| (r[evals].parse().unwrap(), r[error].parse().unwrap()))
-        .collect();
+        .collect()
+}
+
+#[test]
+fn dprkn8_needs_fewer_evaluations_than_scipy_dop853() {
+    let dop853 = scipy_dop853();
     let dprkn8 = orbit_work("rkn:examples/methods/dprkn8.toml");
     for target in [1e-8, 1e-10] {
         let (ours, theirs) = (
@@ -452,6 +457,24 @@ fn dprkn8_needs_fewer_evaluations_than_scipy_dop853() {
         assert!(
             ours < theirs,
             "at {target}: dprkn8 {ours:.0}, DOP853 {theirs:.0}"
+        );
+    }
+}
+
+#[test]
+fn dop853_needs_within_15_percent_of_scipy_dop853s_evaluations() {
+    // The same pair and estimate; the controllers differ (steplab's PI
+    // controller, scipy's err^(−1/8) with a growth cap of 10).
+    let scipy = scipy_dop853();
+    let ours = orbit_work("dop853");
+    for target in [1e-8, 1e-10] {
+        let (ours, theirs) = (
+            evaluations_at(&ours, target),
+            evaluations_at(&scipy, target),
+        );
+        assert!(
+            (ours / theirs - 1.0).abs() < 0.15,
+            "at {target}: dop853 {ours:.0}, scipy DOP853 {theirs:.0}"
         );
     }
 }

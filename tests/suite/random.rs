@@ -92,6 +92,7 @@ fn tableau(name: &str, a: Vec<Vec<f64>>, weights: &[f64]) -> Tableau {
         b,
         c,
         b_embedded: None,
+        b_stretch: None,
     }
 }
 

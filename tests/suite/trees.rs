@@ -465,5 +465,5 @@ fn built_in_methods_declare_the_order_their_trees_give() {
         }
         checked.push(info.name);
     }
-    assert_eq!(checked.len(), 16, "{checked:?}");
+    assert_eq!(checked.len(), 17, "{checked:?}");
 }
