@@ -124,3 +124,24 @@ fn the_exact_motion_oscillates_below_critical_damping_only() {
         }
     }
 }
+
+#[test]
+fn hht_alpha_zero_errs_over_a_step_exactly_as_the_newmark_rule_it_reduces_to() {
+    // HHT-α at α = 0 is Newmark's average acceleration: the same map of
+    // (x, v) over a step, read once through its carried acceleration and once
+    // as a 2×2 G, so the same one-step error at every (Ω, δ).
+    let methods: Vec<Method> = ["hht-alpha:alpha=0", "newmark-average-acceleration"]
+        .iter()
+        .map(|s| s.parse().unwrap())
+        .collect();
+    for (omega, delta) in [(0.1, 0.0), (0.5, 0.2), (2.0, 0.3), (7.0, 3.0)] {
+        let advice = advise(&methods, omega, delta, DEFAULT_TOLERANCE);
+        let (hht, newmark) = (&advice.verdicts[0], &advice.verdicts[1]);
+        assert!(
+            (hht.step_error - newmark.step_error).abs() <= 1e-12 * newmark.step_error,
+            "at ({omega}, {delta}): {} against {}",
+            hht.step_error,
+            newmark.step_error
+        );
+    }
+}

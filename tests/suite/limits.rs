@@ -367,3 +367,56 @@ fn tolerance_artefacts_become_zero_and_real_limits_stay() {
     let w = value(limits(&m("rk4"), &small).omega_stable);
     assert!((w - 8f64.sqrt()).abs() < 1e-9, "{w}");
 }
+
+#[test]
+fn det_g_is_the_product_of_the_eigenvalues_for_every_state_size() {
+    // det G by its Laplace expansion (3×3, 4×4) against the product of the
+    // eigenvalues the spectrum finds: two computations that share nothing.
+    let mut sizes = std::collections::BTreeSet::new();
+    for m in steplab::method::Method::builtin() {
+        for (omega, delta) in [(0.3, 0.0), (0.7, 0.2), (1.9, 1.1)] {
+            let Ok(g) = steplab::analysis::amplification_matrix(&m, omega, delta) else {
+                continue;
+            };
+            let s = steplab::spectrum(&m, omega, delta).unwrap();
+            let product = s
+                .eigenvalues
+                .iter()
+                .fold(num_complex::Complex64::new(1.0, 0.0), |p, l| {
+                    p * num_complex::Complex64::new(l.re, l.im)
+                });
+            let det = g.det();
+            assert!(
+                (det - product.re).abs() <= 1e-10 * det.abs().max(1.0) && product.im.abs() < 1e-10,
+                "{m} at ({omega}, {delta}): det {det} against Πλ = {product}"
+            );
+            sizes.insert(s.eigenvalues.len());
+        }
+    }
+    assert_eq!(sizes.into_iter().collect::<Vec<_>>(), [2, 3, 4]);
+}
+
+#[test]
+fn newmark_is_unconditionally_stable_exactly_where_2_beta_reaches_gamma() {
+    // 2β ≥ γ ≥ 1/2 (Hughes, The Finite Element Method, §9.1): on both sides
+    // of each edge, against the Ω limit searched from the step.
+
+    let opts = LimitOptions::default();
+    for (beta, gamma, holds) in [
+        (0.25, 0.5, true),
+        (0.3, 0.6, true),
+        (0.2999, 0.6, false),
+        (0.3, 0.5999, true),
+        (0.26, 0.4999, false),
+        (0.2, 0.5, false),
+    ] {
+        let n = Newmark { beta, gamma };
+        assert_eq!(n.unconditionally_stable(), holds, "β = {beta}, γ = {gamma}");
+        let unbounded =
+            steplab::limits(&Method::Newmark(n), &opts).omega_stable == Limit::Unbounded;
+        assert_eq!(
+            unbounded, holds,
+            "β = {beta}, γ = {gamma}: the searched limit"
+        );
+    }
+}
