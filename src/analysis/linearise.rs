@@ -10,14 +10,15 @@ use std::ops::Index;
 
 use faer::Mat;
 
-use crate::method::{Integrator, MAX_CARRIED, State};
+use crate::method::{Integrator, State};
 use crate::model::{Force, LinearForce, StepError, Vector};
 
 /// A 2×2 matrix, row-major: `m[i][j]`.
 pub type Mat2 = [[f64; 2]; 2];
 
-/// The largest state on one degree of freedom: `(x, v)` and what a method carries.
-pub(crate) const MAX_STATE: usize = 2 + MAX_CARRIED;
+/// The largest state on one degree of freedom: `(x, v)` and an acceleration
+/// or the previous step carried, or four positions (a four-step method).
+pub(crate) const MAX_STATE: usize = 4;
 
 /// `G` on one degree of freedom: `size × size` (2 to 4), row-major,
 /// `g[i][j]`; rows and columns follow the method's [`Integrator::layout`].

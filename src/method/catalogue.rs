@@ -15,8 +15,8 @@
 use std::sync::Arc;
 
 use super::{
-    Alpha, Method, Newmark, Nystrom, SpecError, Splitting, Tableau, WilsonTheta, read_nystrom,
-    read_splitting, read_tableau,
+    Alpha, Cowell, Method, Newmark, Nystrom, SpecError, Splitting, Tableau, WilsonTheta,
+    read_nystrom, read_splitting, read_tableau,
 };
 
 /// A family parameter: its key, range, default member and default sweep.
@@ -303,6 +303,20 @@ pub const CATALOGUE: &[Entry] = &[
         |_| Method::Bdf2,
         false,
         "Curtiss and Hirschfelder 1952, PNAS 38; Hairer and Wanner, Solving ODEs II, §V.1",
+    ),
+    single(
+        "numerov",
+        "multistep",
+        |_| Method::Cowell(Arc::new(Cowell::numerov())),
+        false,
+        "Numerov 1924, Astron. Nachr. 230; Hairer, Nørsett and Wanner, Solving ODEs I, §III.10",
+    ),
+    single(
+        "stormer-cowell4",
+        "multistep",
+        |_| Method::Cowell(Arc::new(Cowell::stormer_cowell4())),
+        false,
+        "Störmer 1907; Hairer, Nørsett and Wanner, Solving ODEs I, §III.10 (Table 10.1)",
     ),
     single(
         "velocity-verlet",

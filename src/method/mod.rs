@@ -17,6 +17,7 @@
 mod alpha;
 mod bathe;
 pub mod catalogue;
+mod cowell;
 mod dop853;
 mod file;
 mod implicit;
@@ -39,6 +40,7 @@ use serde::Serialize;
 pub use alpha::{Alpha, AlphaKind};
 pub use bathe::Bathe;
 pub use catalogue::{CATALOGUE, Entry, Parameter, parse_value};
+pub use cowell::Cowell;
 pub use file::{parse_nystrom, parse_tableau, read_nystrom, read_splitting, read_tableau};
 pub use implicit::{BackwardEuler, Trapezoidal};
 pub use multistep::{Bdf2, Stormer};
@@ -78,7 +80,7 @@ pub enum ErrorEstimate<V> {
 }
 
 /// How many vectors a method may carry beyond `(x, v)` (see [`State::carried`]).
-pub const MAX_CARRIED: usize = 2;
+pub const MAX_CARRIED: usize = 3;
 
 /// Where one component of a method's state lives in a [`State`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -422,6 +424,8 @@ pub enum Method {
     Splitting(Arc<Splitting>),
     /// A Runge–Kutta–Nyström method by its coefficients ([`Nystrom`]).
     Nystrom(Arc<Nystrom>),
+    /// A Störmer–Cowell multistep method by its weights ([`Cowell`]).
+    Cowell(Arc<Cowell>),
 }
 
 /// Runs `$body` with `$m` bound to the family value behind a [`Method`].
@@ -491,6 +495,10 @@ macro_rules! with_method {
             }
             Method::Nystrom(n) => {
                 let $m: &Nystrom = n;
+                $body
+            }
+            Method::Cowell(c) => {
+                let $m: &Cowell = c;
                 $body
             }
         }

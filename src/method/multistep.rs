@@ -86,7 +86,8 @@ impl Integrator for Bdf2 {
         let (x_back, a0) = position_back(force, &x0, &v0, t0, dt);
         let v_back = v0.plus(&[(-dt, &a0)]);
         let mut state = State::new(x0, v0, t0);
-        state.carried = [x_back, v_back];
+        state.carried[0] = x_back;
+        state.carried[1] = v_back;
         state
     }
 
@@ -98,7 +99,7 @@ impl Integrator for Bdf2 {
         dt: f64,
     ) -> Result<(), StepError> {
         let h = 2.0 * dt / 3.0;
-        let [x_back, v_back] = &state.carried;
+        let [x_back, v_back, _] = &state.carried;
         let stage = ImplicitStage {
             x_hat: &state.x.plus(&[(1.0 / 3.0, &state.x), (-1.0 / 3.0, x_back)]),
             cx: h,
@@ -111,7 +112,8 @@ impl Integrator for Bdf2 {
         let end = stage.solve(force, state.v.clone())?;
         let x = std::mem::replace(&mut state.x, end.x);
         let v = std::mem::replace(&mut state.v, end.v);
-        state.carried = [x, v];
+        state.carried[0] = x;
+        state.carried[1] = v;
         state.accel = Some(end.a);
         state.t += dt;
         Ok(())

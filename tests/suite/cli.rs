@@ -465,6 +465,8 @@ fn methods_lists_every_builtin_name() {
             "implicit-midpoint",
             "gauss-legendre-2",
             "bdf2",
+            "numerov",
+            "stormer-cowell4",
             "velocity-verlet",
             "position-verlet",
             "symplectic-euler-b",

@@ -89,9 +89,9 @@ fn oscillator_just_inside_stays_bounded_and_just_outside_grows_as_rho_n() {
         tested += 1;
     }
     assert_eq!(
-        tested, 20,
+        tested, 22,
         "rk3, rk4, symplectic-euler, leapfrog, central-difference, linear-acceleration, fox-goodwin, \
-         velocity-verlet, position-verlet, symplectic-euler-b, stormer-verlet, forest-ruth, yoshida4, \
+         numerov, stormer-cowell4, velocity-verlet, position-verlet, symplectic-euler-b, stormer-verlet, forest-ruth, yoshida4, \
          yoshida6, pefrl, blanes-moan-srkn6b, nystrom4, dopri5, dop853, bs3"
     );
 }
@@ -163,8 +163,8 @@ fn damping_just_inside_decays_and_just_outside_grows() {
         }
     }
     assert_eq!(
-        tested, 18,
-        "forward-euler, rk3, rk4, symplectic-euler, leapfrog, velocity-verlet, position-verlet, \
+        tested, 20,
+        "forward-euler, rk3, rk4, symplectic-euler, leapfrog, numerov, stormer-cowell4, velocity-verlet, position-verlet, \
          symplectic-euler-b, stormer-verlet, forest-ruth, yoshida4, yoshida6, pefrl, \
          blanes-moan-srkn6b, nystrom4, dopri5, dop853, bs3"
     );

@@ -13,6 +13,7 @@ mod adaptive;
 mod adversarial;
 mod advise;
 mod cli;
+mod cowell;
 mod critical_line;
 mod decision;
 mod declared;

@@ -180,8 +180,9 @@ fn oscillator_just_inside_bounded_just_outside_diverges() {
         assert!(outside.diverged, "{method}: did not diverge at 1.005·limit");
         tested += 1;
     }
-    // The notes' seven, the nine explicit splittings and compositions, the three embedded pairs.
-    assert_eq!(tested, 20);
+    // The notes' seven, the nine explicit splittings and compositions, the
+    // three embedded pairs, Numerov and Störmer–Cowell.
+    assert_eq!(tested, 22);
 }
 
 #[test]
