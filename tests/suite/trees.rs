@@ -467,3 +467,22 @@ fn built_in_methods_declare_the_order_their_trees_give() {
     }
     assert_eq!(checked.len(), 17, "{checked:?}");
 }
+
+#[test]
+fn a_vector_of_the_wrong_length_is_refused_by_name() {
+    // Two stages: c, b, b̄ and a splitting's kick must have two entries too.
+    let a = [[0.0, 0.0], [1.0, 0.0]];
+    let err = |r: Result<String, steplab::method::trees::TableauError>| r.unwrap_err().to_string();
+    let e = err(ButcherTableau::new(&a, &[0.5, 0.5], &[0.0, 1.0, 0.5]).map(|_| String::new()));
+    assert!(e.contains("c has 3 entries, expected 2"), "{e}");
+    let e = err(
+        steplab::method::trees::NystromTableau::new(&[0.0, 1.0], &a, &[0.5], &[0.5, 0.5])
+            .map(|_| String::new()),
+    );
+    assert!(e.contains("has 1 entries, expected 2"), "{e}");
+    let e = err(splitting_order(&[0.5, 0.5], &[1.0]).map(|o| o.to_string()));
+    assert!(e.contains("kick has 1 entries, expected 2"), "{e}");
+    // The right lengths are accepted.
+    assert!(ButcherTableau::new(&a, &[0.5, 0.5], &[0.0, 1.0]).is_ok());
+    assert_eq!(splitting_order(&[0.5, 0.5], &[1.0, 0.0]).unwrap(), 2);
+}
