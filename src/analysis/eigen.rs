@@ -444,7 +444,7 @@ pub fn deflated_roots(g: &Amplification) -> Vec<(Complex64, f64)> {
 /// For a 3×3 `G` at K = 0: the deflated quadratic `λ² + q₁λ + q₀ =
 /// det(λI − G)/(λ − 1)` as `[q₀, q₁]`, and the round-off bounds of both
 /// (see [`deflated_roots`]); `None` for other sizes.
-pub(crate) fn deflated_quadratic(g: &Amplification) -> Option<([f64; 2], [f64; 2])> {
+pub fn deflated_quadratic(g: &Amplification) -> Option<([f64; 2], [f64; 2])> {
     if g.size() != 3 {
         return None;
     }

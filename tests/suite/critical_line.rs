@@ -252,3 +252,34 @@ fn the_cubic_decision_agrees_with_the_eigenvalues() {
         );
     }
 }
+
+#[test]
+fn the_deflated_quadratics_round_off_bounds_are_positive_and_small() {
+    // At K = 0 a carried acceleration's G has the root 1; the deflated
+    // quadratic λ² + q₁λ + q₀ carries bounds on the round-off of q₀ and q₁.
+    // A bound on an error is never negative (a negative one would trust a
+    // coefficient closer to a boundary than its round-off allows), and for
+    // entries of order one it is a few ε.
+    use steplab::analysis::amplification_matrix;
+    use steplab::analysis::internals::deflated_quadratic;
+    for spec in [
+        "generalized-alpha:rho=0.8",
+        "hht-alpha:alpha=-0.1",
+        "wbz-alpha:alpha=-0.1",
+        "wilson-theta:theta=1.4",
+    ] {
+        let m: Method = spec.parse().unwrap();
+        for delta in [0.5, 2.0, 30.0] {
+            let g = amplification_matrix(&m, 0.0, delta).unwrap();
+            let (q, e) = deflated_quadratic(&g).unwrap();
+            let scale = g.max_abs().max(1.0);
+            for i in 0..2 {
+                assert!(
+                    e[i] > 0.0 && e[i] < 1e3 * f64::EPSILON * scale * scale * scale,
+                    "{spec} at δ = {delta}: q = {q:?}, bound {:?}",
+                    e
+                );
+            }
+        }
+    }
+}
