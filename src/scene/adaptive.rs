@@ -216,9 +216,9 @@ pub const NORM: &str =
 ///
 /// DOP853's stretched estimate runs with the pure controller
 /// `0.9·err^(−1/k)` instead ([`PiController::integral`]), the default of
-/// Hairer's `dop853.f` (β = 0) and scipy's: the PI gains aim each step at an
-/// error of `0.9^(k/0.3)`, 0.06 for `k = 8`, and on the ten-orbit Kepler
-/// scene cost that pair a sixth more evaluations at equal final error.
+/// Hairer's `dop853.f` (β = 0) and scipy's: in a steady state the PI gains
+/// aim each step at an error of `0.9^(k/0.3)`, 0.06 for `k = 8`, the pure
+/// controller at `0.9^k`, 0.43.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PiController {
     k: f64,
