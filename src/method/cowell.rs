@@ -41,7 +41,7 @@ pub struct Cowell {
     pub beta: Vec<f64>,
 }
 
-static POSITIONS: [Component; 4] = [
+const POSITIONS: [Component; 4] = [
     Component {
         slot: Slot::X,
         name: "x_n",
@@ -130,7 +130,11 @@ impl Integrator for Cowell {
     }
 
     fn layout(&self) -> &'static [Component] {
-        &POSITIONS[..self.positions()]
+        match self.positions() {
+            2 => &POSITIONS[..2],
+            3 => &POSITIONS[..3],
+            _ => &POSITIONS[..4],
+        }
     }
 
     fn start<V: Vector, F: Force<V>>(&self, force: &F, x0: V, v0: V, t0: f64, dt: f64) -> State<V> {
@@ -154,15 +158,15 @@ impl Integrator for Cowell {
         dt: f64,
     ) -> Result<(), StepError> {
         let k = self.positions();
-        let [x1, x2, x3] = &state.carried;
-        let all = [&state.x, x1, x2, x3];
-        let xs = &all[..k];
+        let mut xs: Vec<&V> = Vec::with_capacity(k);
+        xs.push(&state.x);
+        xs.extend(state.carried[..k - 1].iter());
         let h2 = dt * dt;
         // 2x_n − x_{n−1} + Δt²·Σ_{j≥1} β_j a_{n+1−j}.
         let mut rhs = xs[0].plus(&[(1.0, xs[0]), (-1.0, xs[1])]);
         for (j, &b) in self.beta.iter().enumerate().skip(1) {
             if b != 0.0 {
-                let a = self.accel_at(force, xs, j - 1, state.t, dt);
+                let a = self.accel_at(force, &xs, j - 1, state.t, dt);
                 rhs.axpy(h2 * b, &a);
             }
         }
@@ -182,8 +186,11 @@ impl Integrator for Cowell {
             };
             stage.solve(force, rhs.zeros_like())?.x
         };
+        drop(xs);
         // Beyond the layout the shift keeps the back positions the read-back needs.
-        state.carried.rotate_right(1);
+        for i in (1..MAX_CARRIED).rev() {
+            state.carried[i] = state.carried[i - 1].clone();
+        }
         let x = std::mem::replace(&mut state.x, x_next);
         // The difference quotient; `observe` corrects it.
         state.v = state.x.plus(&[(-1.0, &x)]).scaled(1.0 / dt);
