@@ -484,6 +484,17 @@ impl<'a, F: ?Sized> Counted<'a, F> {
     }
 }
 
+/// `force` behind a trait object, counted: the one force type that the
+/// crate's own runs of each kind of state share, so that every method's step
+/// is compiled once per kind of state (`f64`, the plane's vector,
+/// [`DVector`]) rather than once more for each force. One virtual call per
+/// evaluation is small beside the evaluation itself.
+pub(crate) fn shared_force<'a, V>(
+    force: &'a (dyn Force<V> + 'a),
+) -> Counted<'a, dyn Force<V> + 'a> {
+    Counted::new(force)
+}
+
 impl<V, F: Force<V> + ?Sized> Force<V> for Counted<'_, F> {
     fn accel(&self, x: &V, v: &V, t: f64) -> V {
         self.evaluations.set(self.evaluations.get() + 1);

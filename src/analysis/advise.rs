@@ -8,7 +8,7 @@ use super::exact::{exact_oscillates, one_step_map, step_error};
 use super::limits::{Limit, LimitOptions, ray_limit};
 use super::spectrum::{Class, Spectrum, serialize_outcome, spectrum};
 use crate::method::{Integrator, Method, Solve, State};
-use crate::model::{Counted, LinearForce, StepError};
+use crate::model::{LinearForce, StepError, shared_force};
 
 /// One method judged at one point.
 ///
@@ -101,7 +101,7 @@ fn measured_cost<M: Integrator + ?Sized>(method: &M, omega: f64, delta: f64) -> 
     let force = LinearForce::spring(omega * omega, delta);
     let mut state: State<f64> = method.start(&force, 1.0, 0.0, 0.0, 1.0);
     method.step(&force, &mut state, 1.0).ok()?;
-    let counted = Counted::new(&force);
+    let counted = shared_force(&force);
     method.step(&counted, &mut state, 1.0).ok()?;
     Some((counted.evaluations(), counted.solves()))
 }

@@ -6,6 +6,7 @@
 use std::f64::consts::TAU;
 
 use crate::method::{Integrator, State};
+use crate::model::shared_force;
 use crate::scene::{Orbit, PendulumForce, log_slope, run};
 
 /// How far below the declared order the order observed on the orbit may be.
@@ -99,7 +100,7 @@ pub fn symplectic_defect<M: Integrator + ?Sized>(method: &M) -> f64 {
         let mut s = State::new(0.0, 0.0, 0.0);
         *s.slot_mut(a) = q[0];
         *s.slot_mut(b) = q[1];
-        method.step(&SINE, &mut s, dt).ok()?;
+        method.step(&shared_force(&SINE), &mut s, dt).ok()?;
         Some([*s.slot(a), *s.slot(b)])
     };
     let h = 1e-5;

@@ -120,6 +120,8 @@ impl Alpha {
 }
 
 impl Integrator for Alpha {
+    const LAYOUT: Option<&'static [Component]> = Some(XVA);
+
     fn info(&self) -> MethodInfo {
         let (name, what) = match self.kind {
             AlphaKind::Generalized { rho_infinity } => (
@@ -149,10 +151,6 @@ impl Integrator for Alpha {
                 self.rho_infinity()
             ),
         }
-    }
-
-    fn layout(&self) -> &'static [Component] {
-        XVA
     }
 
     /// `a₀ = f(x₀, v₀, t₀)`: the algorithmic acceleration starts consistent.

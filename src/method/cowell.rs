@@ -311,6 +311,8 @@ impl Integrator for Cowell {
         }
     }
 
+    const LAYOUT: Option<&'static [Component]> = None;
+
     fn layout(&self) -> &'static [Component] {
         &POSITIONS[..self.positions()]
     }

@@ -319,11 +319,19 @@ pub trait Integrator: Sync {
         State::new(x0, v0, t0)
     }
 
-    /// The components of the state, in the order of `G`'s rows and columns:
-    /// `(x, v)` for one-step methods, more for methods that carry an
-    /// acceleration or the previous step. The linearisation probes each.
+    /// The components of the state when every value of the type has the
+    /// same ones: [`XV`], `(x, v)`, for one-step methods, more for methods
+    /// that carry an acceleration or the previous step ([`XVA`]). `None`
+    /// when they vary from value to value (a multistep formula's number of
+    /// steps); [`layout`](Self::layout) then says. Sweeps compile their
+    /// kernels for this one size of `G` only.
+    const LAYOUT: Option<&'static [Component]> = Some(XV);
+
+    /// The components of the state, in the order of `G`'s rows and columns
+    /// ([`LAYOUT`](Self::LAYOUT) where it is given). The linearisation
+    /// probes each.
     fn layout(&self) -> &'static [Component] {
-        XV
+        Self::LAYOUT.unwrap_or(XV)
     }
 
     /// Advances `state` by one step of length `dt`.
@@ -508,6 +516,7 @@ macro_rules! with_method {
 }
 
 impl Integrator for Method {
+    const LAYOUT: Option<&'static [Component]> = None;
     fn info(&self) -> MethodInfo {
         with_method!(self, m => m.info())
     }

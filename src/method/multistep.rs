@@ -29,6 +29,9 @@ pub struct Bdf2;
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Stormer;
 
+/// The state of a two-step method on positions: Cowell's first two.
+const STORMER_LAYOUT: &[Component] = super::cowell::POSITIONS.as_slice().split_at(2).0;
+
 const BDF2_LAYOUT: &[Component] = &[
     Component {
         slot: Slot::X,
@@ -55,6 +58,8 @@ fn position_back<V: Vector, F: Force<V>>(force: &F, x0: &V, v0: &V, t0: f64, dt:
 }
 
 impl Integrator for Bdf2 {
+    const LAYOUT: Option<&'static [Component]> = Some(BDF2_LAYOUT);
+
     fn info(&self) -> MethodInfo {
         MethodInfo {
             name: "bdf2".into(),
@@ -65,10 +70,6 @@ impl Integrator for Bdf2 {
             description:
                 "two-step BDF on q' = f(q); carries q_{n−1}, started by a Taylor step back".into(),
         }
-    }
-
-    fn layout(&self) -> &'static [Component] {
-        BDF2_LAYOUT
     }
 
     fn start<V: Vector, F: Force<V>>(&self, force: &F, x0: V, v0: V, t0: f64, dt: f64) -> State<V> {
@@ -110,6 +111,8 @@ impl Integrator for Bdf2 {
 }
 
 impl Integrator for Stormer {
+    const LAYOUT: Option<&'static [Component]> = Some(STORMER_LAYOUT);
+
     fn info(&self) -> MethodInfo {
         MethodInfo {
             name: "stormer-verlet".into(),
@@ -119,11 +122,6 @@ impl Integrator for Stormer {
             order: Some(2),
             description: "two-step x₊ = 2x − x₋ + Δt²·a(x, (x − x₋)/Δt) on (x_n, x_{n−1})".into(),
         }
-    }
-
-    fn layout(&self) -> &'static [Component] {
-        // The state of a two-step method on positions: Cowell's first two.
-        &super::cowell::POSITIONS[..2]
     }
 
     fn start<V: Vector, F: Force<V>>(&self, force: &F, x0: V, v0: V, t0: f64, dt: f64) -> State<V> {

@@ -25,6 +25,8 @@ pub struct WilsonTheta {
 }
 
 impl Integrator for WilsonTheta {
+    const LAYOUT: Option<&'static [Component]> = Some(XVA);
+
     fn info(&self) -> MethodInfo {
         MethodInfo {
             name: super::catalogue::member_name("wilson-theta", &[self.theta]),
@@ -37,10 +39,6 @@ impl Integrator for WilsonTheta {
                 super::catalogue::value_text(self.theta)
             ),
         }
-    }
-
-    fn layout(&self) -> &'static [Component] {
-        XVA
     }
 
     fn start<V: Vector, F: Force<V>>(

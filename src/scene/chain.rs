@@ -5,7 +5,7 @@ use faer::Mat;
 use faer::linalg::solvers::Solve;
 
 use super::Scene;
-use crate::model::{DVector, Force, StepError};
+use crate::model::{DVector, Force, StepError, shared_force};
 
 /// `a_i = k·(x_{i−1} − 2x_i + x_{i+1}) − d·v_i`, with `x₀ = x_{N+1} = 0` (unit masses).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -180,7 +180,7 @@ pub fn step_limit<M: crate::method::Integrator>(
     let zero = DVector::zeros(chain.n);
     limit_of(
         |dt, tol| {
-            amplification_matrix_n(method, &chain.force, &zero, dt)
+            amplification_matrix_n(method, &shared_force(&chain.force), &zero, dt)
                 .ok()
                 .and_then(|g| eigenvalues(&g).ok())
                 .is_some_and(|e| spectral_radius(&e) <= 1.0 + tol)

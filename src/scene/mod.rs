@@ -313,13 +313,10 @@ struct RunCounts {
     step_control: Option<StepControl>,
 }
 
-/// The scene's force behind a trait object, with counters: every run steps
-/// through one, so that a method's step is compiled once per kind of state
-/// (`f64`, [`Vec2`], [`DVector`](crate::model::DVector)) rather than once per
-/// scene and again per counted or uncounted force. One virtual call per force
-/// evaluation is small beside the evaluation itself.
+/// The scene's force as [`shared_force`](crate::model::shared_force): every
+/// run steps through one.
 pub(crate) fn counted_force<S: Scene>(scene: &S) -> Counted<'_, dyn Force<S::V> + '_> {
-    Counted::new(scene.force() as &dyn Force<S::V>)
+    crate::model::shared_force(scene.force())
 }
 
 /// Runs `steps` steps of `dt`, observing after every step.

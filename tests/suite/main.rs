@@ -26,6 +26,7 @@ mod files;
 mod formats;
 mod interior;
 mod large_omega;
+mod layout;
 mod limits;
 mod nystrom;
 mod paths_and_families;

@@ -448,6 +448,55 @@ struct LaneTotals {
     padding: u64,
 }
 
+/// `$body` with the constant `$S` bound to the size of `G` that steps
+/// `$method` (of type `$M`): the type's one size where it has one
+/// ([`Integrator::LAYOUT`]), so that no kernel of another size is compiled
+/// for it (an `if const` branch not taken is not compiled), or its own
+/// layout's size where the type has none. `$points` where the two disagree
+/// (a type whose `layout` overrides its `LAYOUT`): the point-by-point path,
+/// which reads the layout.
+macro_rules! with_state_size {
+    ($M:ty, $method:expr, $S:ident => $body:expr, $points:expr) => {{
+        let size = $method.layout().len();
+        let fixed = const { fixed_size::<$M>() };
+        if fixed != 0 && fixed != size {
+            $points
+        } else if const { fixed_size::<$M>() == 2 } {
+            const $S: usize = 2;
+            $body
+        } else if const { fixed_size::<$M>() == 3 } {
+            const $S: usize = 3;
+            $body
+        } else if const { fixed_size::<$M>() == MAX_STATE } {
+            const $S: usize = MAX_STATE;
+            $body
+        } else {
+            match size {
+                2 => {
+                    const $S: usize = 2;
+                    $body
+                }
+                3 => {
+                    const $S: usize = 3;
+                    $body
+                }
+                _ => {
+                    const $S: usize = MAX_STATE;
+                    $body
+                }
+            }
+        }
+    }};
+}
+
+/// `M::LAYOUT`'s length; 0 where the layout varies from value to value.
+const fn fixed_size<M: Integrator + ?Sized>() -> usize {
+    match M::LAYOUT {
+        Some(layout) => layout.len(),
+        None => 0,
+    }
+}
+
 /// One kernel per size of state, each dispatched on its own, so that a
 /// kernel holds the code of one size only (the 4×4 decision is large).
 impl<M: Integrator + ?Sized, const S: usize> LaneKernel for CountRow<'_, M, S> {
@@ -483,11 +532,13 @@ pub(super) fn count_row<M: Integrator + ?Sized>(
         })
     }
     let row = (omegas, columns);
-    let totals = match method.layout().len() {
-        2 => lanes::<M, 2>(method, row, delta, tol),
-        3 => lanes::<M, 3>(method, row, delta, tol),
-        _ => lanes::<M, MAX_STATE>(method, row, delta, tol),
-    };
+    let totals = with_state_size!(M, method, S => lanes::<M, S>(method, row, delta, tol), {
+        let mut counts = ClassCounts::default();
+        for &omega in &omegas[..columns] {
+            counts.add(class_at(method, omega, delta, tol));
+        }
+        return counts;
+    });
     let (last_unstable, last_monotone, last_failed) = if totals.padding > 0 {
         indicators(class_at(method, omegas[columns - 1], delta, tol))
     } else {
@@ -558,11 +609,12 @@ impl<M: Integrator + ?Sized> LaneKernel for PointsRow<'_, M> {
     type Output = ();
     #[inline(always)]
     fn run<const L: usize>(self) {
-        match self.method.layout().len() {
-            2 => self.fill::<2, L>(),
-            3 => self.fill::<3, L>(),
-            _ => self.fill::<MAX_STATE, L>(),
-        }
+        let (method, delta, tol) = (self.method, self.delta, self.tol);
+        with_state_size!(M, method, S => self.fill::<S, L>(), {
+            for (p, &omega) in self.row.iter_mut().zip(self.omegas) {
+                *p = classify_point(method, omega, delta, tol);
+            }
+        })
     }
 }
 

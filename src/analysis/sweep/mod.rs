@@ -146,6 +146,16 @@ pub struct ClassCounts {
 }
 
 impl ClassCounts {
+    /// Counts one point's class, a failed step as failed.
+    pub(super) fn add(&mut self, class: Result<Class, StepError>) {
+        match class {
+            Ok(Class::Unstable) => self.unstable += 1,
+            Ok(Class::StableOscillating) => self.stable_oscillating += 1,
+            Ok(Class::StableMonotone) => self.stable_monotone += 1,
+            Err(_) => self.failed += 1,
+        }
+    }
+
     fn merge(self, other: Self) -> Self {
         ClassCounts {
             unstable: self.unstable + other.unstable,

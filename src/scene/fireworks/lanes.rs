@@ -6,7 +6,7 @@ use faer::Mat;
 
 use super::GRAVITY;
 use crate::method::{Integrator, State};
-use crate::model::{Force, StepError};
+use crate::model::{Force, StepError, shared_force};
 use crate::scene::{GravityDrag, Vec2};
 use crate::simd::{self, LaneKernel, Lanes};
 
@@ -88,7 +88,7 @@ impl<M: Integrator> LaneKernel for ParticleChunk<'_, M> {
         for i in whole..x.len() {
             let c = if rocket[i] { rocket_c } else { spark_c };
             let mut s = State::new(Vec2(x[i]), Vec2(v[i]), t);
-            method.step(&GravityDrag { g: GRAVITY, c }, &mut s, dt)?;
+            method.step(&shared_force(&GravityDrag { g: GRAVITY, c }), &mut s, dt)?;
             x[i] = s.x.0;
             v[i] = s.v.0;
             age[i] += dt;

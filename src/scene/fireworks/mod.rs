@@ -16,7 +16,7 @@ mod lanes;
 
 use super::{GravityDrag, Vec2};
 use crate::method::{Integrator, Method, MethodVisitor, State};
-use crate::model::StepError;
+use crate::model::{StepError, shared_force};
 
 /// SplitMix64: a tiny, well-mixed generator; the same seed gives the same show.
 #[derive(Clone, Debug)]
@@ -248,7 +248,8 @@ impl Fireworks {
     ) {
         let c = if rocket { 0.1 } else { 1.0 } * self.options.drag;
         let dt = self.dt;
-        let s = method.start(&GravityDrag { g: GRAVITY, c }, Vec2(x), Vec2(v), self.t, dt);
+        let force = GravityDrag { g: GRAVITY, c };
+        let s = method.start(&shared_force(&force), Vec2(x), Vec2(v), self.t, dt);
         self.particles
             .push(s.x.0, s.v.0, life, hue, rocket, self.next_id);
         self.next_id += 1;
@@ -284,7 +285,7 @@ impl Fireworks {
             if p.rocket[i] {
                 let c = 0.1 * self.options.drag;
                 let (_, v) = method.observe(
-                    &GravityDrag { g: GRAVITY, c },
+                    &shared_force(&GravityDrag { g: GRAVITY, c }),
                     &State::new(Vec2(p.x[i]), Vec2(p.v[i]), self.t),
                     dt,
                 );
