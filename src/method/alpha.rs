@@ -35,8 +35,8 @@
 
 use super::catalogue::member_name;
 use super::newmark::solve_for_velocity;
-use super::{Component, Integrator, MethodInfo, Solve, State, XVA};
-use crate::model::{Force, StepError, Vector};
+use super::{Component, Integrator, MethodInfo, Solve, State, StepResult, XVA};
+use crate::model::{Force, Vector};
 
 /// Which member of the family, and by which parameter it was named.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -154,24 +154,12 @@ impl Integrator for Alpha {
     }
 
     /// `a₀ = f(x₀, v₀, t₀)`: the algorithmic acceleration starts consistent.
-    fn start<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        x0: V,
-        v0: V,
-        t0: f64,
-        _dt: f64,
-    ) -> State<V> {
+    fn start<V: Vector, F: Force<V>>(&self, force: &F, x0: V, v0: V, t0: f64, _: f64) -> State<V> {
         State::with_consistent_acceleration(force, x0, v0, t0)
     }
 
     #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         let f = state.accel_now(force);
         let a = state.carried[0].clone();
         let Alpha {

@@ -14,8 +14,8 @@
 //! `u = (4v_½ − v)/3 + Δt/3·a(x₊, u)`.
 
 use super::newton::ImplicitStage;
-use super::{Integrator, MethodInfo, Solve, State, Trapezoidal};
-use crate::model::{Force, StepError, Vector};
+use super::{Integrator, MethodInfo, Solve, State, StepResult, Trapezoidal};
+use crate::model::{Force, Vector};
 
 /// The Bathe–Baig composite scheme.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -35,12 +35,7 @@ impl Integrator for Bathe {
     }
 
     #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         let (x, v, t) = (state.x.clone(), state.v.clone(), state.t);
         Trapezoidal.step(force, state, 0.5 * dt)?;
         let third = dt / 3.0;

@@ -39,9 +39,11 @@ use num_complex::Complex64;
 
 use super::newton::ImplicitStage;
 use super::trees::COEFFICIENT_PRECISION;
-use super::{Component, Integrator, MAX_CARRIED, MethodInfo, RK4, Slot, Solve, State, Tableau};
+use super::{
+    Component, Integrator, MAX_CARRIED, MethodInfo, RK4, Slot, Solve, State, StepResult, Tableau,
+};
 use crate::math;
-use crate::model::{Force, StepError, Vector};
+use crate::model::{Force, Vector};
 
 /// The most steps a method may span: the state holds `x_n` and
 /// [`MAX_CARRIED`] positions before it.
@@ -106,22 +108,10 @@ const STORMER_ALPHA: [f64; 3] = [1.0, -2.0, 1.0];
 
 /// The positions a state of up to [`MAX_STEPS`] steps holds, newest first.
 pub(crate) static POSITIONS: [Component; MAX_STEPS] = [
-    Component {
-        slot: Slot::X,
-        name: "x_n",
-    },
-    Component {
-        slot: Slot::Carried(0),
-        name: "x_{n−1}",
-    },
-    Component {
-        slot: Slot::Carried(1),
-        name: "x_{n−2}",
-    },
-    Component {
-        slot: Slot::Carried(2),
-        name: "x_{n−3}",
-    },
+    Component::new(Slot::X, "x_n"),
+    Component::new(Slot::Carried(0), "x_{n−1}"),
+    Component::new(Slot::Carried(1), "x_{n−2}"),
+    Component::new(Slot::Carried(2), "x_{n−3}"),
 ];
 
 impl Cowell {
@@ -328,12 +318,7 @@ impl Integrator for Cowell {
         }
     }
 
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         let k = self.positions();
         let [x1, x2, x3] = &state.carried;
         let all = [&state.x, x1, x2, x3];

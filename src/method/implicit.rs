@@ -3,8 +3,8 @@
 //! (then `x₊` follows linearly) by the shared Newton stage.
 
 use super::newton::ImplicitStage;
-use super::{Integrator, MethodInfo, Solve, State};
-use crate::model::{Force, StepError, Vector};
+use super::{Integrator, MethodInfo, Solve, State, StepResult};
+use crate::model::{Force, Vector};
 
 /// Backward Euler, `q₊ = q + Δt·f(q₊)`.
 ///
@@ -31,12 +31,7 @@ impl Integrator for BackwardEuler {
     }
 
     #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         let stage = ImplicitStage {
             x_hat: &state.x,
             cx: dt,
@@ -65,12 +60,7 @@ impl Integrator for Trapezoidal {
     }
 
     #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         let a = state.accel_now(force);
         let h2 = 0.5 * dt;
         let stage = ImplicitStage {

@@ -104,34 +104,32 @@ pub struct Component {
     pub name: &'static str,
 }
 
+impl Component {
+    /// The component in `slot` called `name`.
+    ///
+    /// ```
+    /// use steplab::method::{Component, Slot, XVA};
+    ///
+    /// assert_eq!(XVA[2], Component::new(Slot::Carried(0), "a_n"));
+    /// ```
+    pub const fn new(slot: Slot, name: &'static str) -> Self {
+        Component { slot, name }
+    }
+}
+
 /// The state of a one-step method on `(x, v)`: today's methods, Runge–Kutta,
 /// splittings. `m = 2`.
 pub const XV: &[Component] = &[
-    Component {
-        slot: Slot::X,
-        name: "x_n",
-    },
-    Component {
-        slot: Slot::V,
-        name: "v_n",
-    },
+    Component::new(Slot::X, "x_n"),
+    Component::new(Slot::V, "v_n"),
 ];
 
 /// The state of a method that carries an algorithmic acceleration `a_n`
 /// (not equal to `a(x_n, v_n)`): the α family, Wilson-θ. `m = 3`.
 pub const XVA: &[Component] = &[
-    Component {
-        slot: Slot::X,
-        name: "x_n",
-    },
-    Component {
-        slot: Slot::V,
-        name: "v_n",
-    },
-    Component {
-        slot: Slot::Carried(0),
-        name: "a_n",
-    },
+    Component::new(Slot::X, "x_n"),
+    Component::new(Slot::V, "v_n"),
+    Component::new(Slot::Carried(0), "a_n"),
 ];
 
 /// What a method carries from step to step.
@@ -257,6 +255,9 @@ pub struct MethodInfo {
     /// One line.
     pub description: String,
 }
+
+/// What a step returns: nothing, or why it could not be taken.
+pub type StepResult = Result<(), StepError>;
 
 /// A time integrator for second-order motion, written once as its step.
 ///
@@ -438,79 +439,38 @@ pub enum Method {
     Cowell(Arc<Cowell>),
 }
 
-/// Runs `$body` with `$m` bound to the family value behind a [`Method`].
+/// Runs `$body` with `$m` bound to the family value behind a [`Method`]:
+/// the value each unit variant stands for, the family value a variant holds.
 macro_rules! with_method {
     ($method:expr, $m:ident => $body:expr) => {
+        with_method!(@arms $method, $m => $body;
+            ForwardEuler = Builtin::<ForwardEulerTableau, 1>::new(),
+            BackwardEuler = BackwardEuler,
+            Trapezoidal = Trapezoidal,
+            Rk3 = Builtin::<Rk3Tableau, 3>::new(),
+            Rk4 = Builtin::<Rk4Tableau, 4>::new(),
+            SymplecticEuler = SymplecticEuler,
+            Leapfrog = Leapfrog,
+            Bathe = Bathe,
+            Bdf2 = Bdf2,
+            Stormer = Stormer,
+            // Through a reference, not `Builtin`: with its 7×7 table as
+            // constants the compiler mixes scalar and vector code.
+            Dopri5 = DOPRI5,
+            Bs3 = Builtin::<Bs3Tableau, 4>::new();
+            Newmark, Alpha, WilsonTheta, Tableau, Splitting, Nystrom, Cowell)
+    };
+    (@arms $method:expr, $m:ident => $body:expr;
+        $($unit:ident = $value:expr),*; $($holds:ident),*) => {
         match $method {
-            Method::ForwardEuler => {
-                let $m = &Builtin::<ForwardEulerTableau, 1>::new();
+            $(Method::$unit => {
+                let $m = &$value;
                 $body
-            }
-            Method::BackwardEuler => {
-                let $m = &BackwardEuler;
+            })*
+            $(Method::$holds(held) => {
+                let $m: &$holds = held;
                 $body
-            }
-            Method::Trapezoidal => {
-                let $m = &Trapezoidal;
-                $body
-            }
-            Method::Rk3 => {
-                let $m = &Builtin::<Rk3Tableau, 3>::new();
-                $body
-            }
-            Method::Rk4 => {
-                let $m = &Builtin::<Rk4Tableau, 4>::new();
-                $body
-            }
-            Method::SymplecticEuler => {
-                let $m = &SymplecticEuler;
-                $body
-            }
-            Method::Leapfrog => {
-                let $m = &Leapfrog;
-                $body
-            }
-            Method::Newmark($m) => $body,
-            Method::Alpha($m) => $body,
-            Method::WilsonTheta($m) => $body,
-            Method::Bathe => {
-                let $m = &Bathe;
-                $body
-            }
-            Method::Bdf2 => {
-                let $m = &Bdf2;
-                $body
-            }
-            Method::Stormer => {
-                let $m = &Stormer;
-                $body
-            }
-            Method::Dopri5 => {
-                // Through a reference, not `Builtin`: with its 7×7 table as
-                // constants the compiler mixes scalar and vector code.
-                let $m = &DOPRI5;
-                $body
-            }
-            Method::Bs3 => {
-                let $m = &Builtin::<Bs3Tableau, 4>::new();
-                $body
-            }
-            Method::Tableau(t) => {
-                let $m: &Tableau = t;
-                $body
-            }
-            Method::Splitting(s) => {
-                let $m: &Splitting = s;
-                $body
-            }
-            Method::Nystrom(n) => {
-                let $m: &Nystrom = n;
-                $body
-            }
-            Method::Cowell(c) => {
-                let $m: &Cowell = c;
-                $body
-            }
+            })*
         }
     };
 }
@@ -528,12 +488,7 @@ impl Integrator for Method {
         with_method!(self, m => m.start(force, x0, v0, t0, dt))
     }
     #[inline]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         with_method!(self, m => m.step(force, state, dt))
     }
     #[inline]

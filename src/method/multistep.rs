@@ -7,8 +7,8 @@
 //!   `x₊ = 2x − x₋ + Δt²·a(x, v)` with `v = (x − x₋)/Δt`. State `(x_n, x_{n−1})`, `G` 2×2.
 
 use super::newton::ImplicitStage;
-use super::{Component, Integrator, MethodInfo, Slot, Solve, State};
-use crate::model::{Force, StepError, Vector};
+use super::{Component, Integrator, MethodInfo, Slot, Solve, State, StepResult};
+use crate::model::{Force, Vector};
 
 /// The two-step backward differentiation formula.
 ///
@@ -33,22 +33,10 @@ pub struct Stormer;
 const STORMER_LAYOUT: &[Component] = super::cowell::POSITIONS.as_slice().split_at(2).0;
 
 const BDF2_LAYOUT: &[Component] = &[
-    Component {
-        slot: Slot::X,
-        name: "x_n",
-    },
-    Component {
-        slot: Slot::V,
-        name: "v_n",
-    },
-    Component {
-        slot: Slot::Carried(0),
-        name: "x_{n−1}",
-    },
-    Component {
-        slot: Slot::Carried(1),
-        name: "v_{n−1}",
-    },
+    Component::new(Slot::X, "x_n"),
+    Component::new(Slot::V, "v_n"),
+    Component::new(Slot::Carried(0), "x_{n−1}"),
+    Component::new(Slot::Carried(1), "v_{n−1}"),
 ];
 
 /// `x₀ − Δt·v₀ + Δt²/2·a₀` and `a₀`.
@@ -82,12 +70,7 @@ impl Integrator for Bdf2 {
     }
 
     #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         let h = 2.0 * dt / 3.0;
         let [x_back, v_back, _] = &state.carried;
         let stage = ImplicitStage {
@@ -132,12 +115,7 @@ impl Integrator for Stormer {
     }
 
     #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         let x_back = &state.carried[0];
         let v = state.x.plus(&[(-1.0, x_back)]).scaled(1.0 / dt);
         let a = force.accel(&state.x, &v, state.t);

@@ -21,7 +21,7 @@
 //! Explicit when β = 0 and the force does not depend on velocity.
 
 use super::newton::{ImplicitStage, StageSolution};
-use super::{Integrator, MethodInfo, Solve, State};
+use super::{Integrator, MethodInfo, Solve, State, StepResult};
 use crate::model::{Force, StepError, Vector};
 
 /// A member of the Newmark family.
@@ -102,12 +102,7 @@ impl Integrator for Newmark {
     }
 
     #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         let a = state.accel_now(force);
         let Newmark { beta, gamma } = *self;
         let b = state.v.plus(&[(dt * (1.0 - gamma), &a)]);

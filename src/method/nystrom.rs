@@ -17,7 +17,7 @@
 //! a velocity-dependent force and three without (the special form for
 //! `x'' = a(x)`).
 
-use super::{ErrorEstimate, Integrator, MethodInfo, Solve, State};
+use super::{ErrorEstimate, Integrator, MethodInfo, Solve, State, StepResult};
 use crate::model::{Force, StepError, Vector};
 
 /// An embedded solution's position and velocity weights `(b̄̂, b̂)` and its order.
@@ -176,12 +176,7 @@ impl Integrator for Nystrom {
     }
 
     #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         let k = self.stages(force, state, dt)?;
         self.finish(force, state, dt, &k);
         Ok(())

@@ -10,7 +10,7 @@
 
 use super::newton::{ImplicitStage, coupled_stages};
 use super::trees;
-use super::{ErrorEstimate, Integrator, MethodInfo, Solve, State};
+use super::{ErrorEstimate, Integrator, MethodInfo, Solve, State, StepResult};
 use crate::model::{Force, StepError, Vector, filled};
 
 /// An explicit Runge–Kutta method with `S` stages, given by its Butcher tableau.
@@ -247,6 +247,32 @@ fn embedded_error<V: Vector>(b: &[f64], b_hat: &[f64], kx: &[V], kv: &[V], dt: f
     (ex, ev)
 }
 
+/// `step` and `step_with_error` of a type whose `advance_estimating`
+/// gives both from the same stages (with `ESTIMATE`, the embedded error
+/// estimate too). `step` is always inlined (a sweep's kernel is compiled for
+/// its instruction set only with the step inside it); the attribute given
+/// goes on `step_with_error`.
+macro_rules! steps_from_advance {
+    ($(#[$with_error:meta])?) => {
+        #[inline(always)]
+        fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
+            self.advance_estimating::<false, V, F>(force, state, dt, &mut None)
+        }
+
+        $(#[$with_error])?
+        fn step_with_error<V: Vector, F: Force<V>>(
+            &self,
+            force: &F,
+            state: &mut State<V>,
+            dt: f64,
+        ) -> Result<Option<ErrorEstimate<V>>, StepError> {
+            let mut error = None;
+            self.advance_estimating::<true, V, F>(force, state, dt, &mut error)?;
+            Ok(error)
+        }
+    };
+}
+
 impl<const S: usize> Integrator for ExplicitRk<S> {
     fn info(&self) -> MethodInfo {
         MethodInfo {
@@ -259,15 +285,7 @@ impl<const S: usize> Integrator for ExplicitRk<S> {
         }
     }
 
-    #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
-        self.advance_estimating::<false, V, F>(force, state, dt, &mut None)
-    }
+    steps_from_advance!(#[inline(always)]);
 
     fn embedded_order(&self) -> Option<u32> {
         self.embedded.map(|e| e.order)
@@ -277,18 +295,6 @@ impl<const S: usize> Integrator for ExplicitRk<S> {
         trees::ButcherTableau::new(&self.a, &self.b, &self.c)
             .ok()
             .map(|t| t.order())
-    }
-
-    #[inline(always)]
-    fn step_with_error<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<Option<ErrorEstimate<V>>, StepError> {
-        let mut error = None;
-        self.advance_estimating::<true, V, F>(force, state, dt, &mut error)?;
-        Ok(error)
     }
 }
 
@@ -329,12 +335,7 @@ impl<T: BuiltinTableau<S>, const S: usize> Integrator for Builtin<T, S> {
     }
 
     #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         Self::TABLEAU.step(force, state, dt)
     }
 
@@ -545,15 +546,7 @@ impl Integrator for Tableau {
         }
     }
 
-    #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
-        self.advance_estimating::<false, V, F>(force, state, dt, &mut None)
-    }
+    steps_from_advance!();
 
     /// The embedded solution's order `q`; with a stretching solution of
     /// order `r`, `2q − r`, since `‖e_q‖²/‖e_r‖` is O(Δt^(2(q+1) − (r+1))).
@@ -570,17 +563,6 @@ impl Integrator for Tableau {
 
     fn conditions_order(&self) -> Option<u32> {
         self.conditions().map(|t| t.order())
-    }
-
-    fn step_with_error<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<Option<ErrorEstimate<V>>, StepError> {
-        let mut error = None;
-        self.advance_estimating::<true, V, F>(force, state, dt, &mut error)?;
-        Ok(error)
     }
 }
 

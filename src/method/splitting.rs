@@ -25,9 +25,9 @@
 //! kick when the force does not depend on velocity and the step starts with a
 //! kick (first-same-as-last): velocity Verlet then costs one evaluation per step.
 
-use super::{Integrator, MethodInfo, Solve, State};
+use super::{Integrator, MethodInfo, Solve, State, StepResult};
 use crate::math;
-use crate::model::{Force, StepError, Vector};
+use crate::model::{Force, Vector};
 
 /// A splitting method by its drift and kick coefficients.
 #[derive(Clone, Debug, PartialEq)]
@@ -238,12 +238,7 @@ impl Integrator for Splitting {
     }
 
     #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         let mut cached = state.accel.take();
         let mut last = None;
         let mut t = state.t;

@@ -1,8 +1,8 @@
 //! Symplectic Euler and its staggered form, leapfrog: explicit, one force
 //! evaluation per step, phase-space area preserved (det G = 1 without damping).
 
-use super::{Integrator, MethodInfo, Solve, State};
-use crate::model::{Force, StepError, Vector};
+use super::{Integrator, MethodInfo, Solve, State, StepResult};
+use crate::model::{Force, Vector};
 
 /// Symplectic Euler: `v₊ = v + Δt·a(x, v)`, then `x₊ = x + Δt·v₊`.
 #[derive(Clone, Copy, Debug, Default)]
@@ -40,12 +40,7 @@ impl Integrator for SymplecticEuler {
     }
 
     #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         kick_drift(force, state, dt);
         Ok(())
     }
@@ -70,12 +65,7 @@ impl Integrator for Leapfrog {
     }
 
     #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         kick_drift(force, state, dt);
         Ok(())
     }

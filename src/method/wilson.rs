@@ -14,8 +14,8 @@
 //! Element Procedures*, §9.2).
 
 use super::newton::ImplicitStage;
-use super::{Component, Integrator, MethodInfo, Solve, State, XVA};
-use crate::model::{Force, StepError, Vector};
+use super::{Component, Integrator, MethodInfo, Solve, State, StepResult, XVA};
+use crate::model::{Force, Vector};
 
 /// Wilson-θ with its θ ≥ 1.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -41,24 +41,12 @@ impl Integrator for WilsonTheta {
         }
     }
 
-    fn start<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        x0: V,
-        v0: V,
-        t0: f64,
-        _dt: f64,
-    ) -> State<V> {
+    fn start<V: Vector, F: Force<V>>(&self, force: &F, x0: V, v0: V, t0: f64, _: f64) -> State<V> {
         State::with_consistent_acceleration(force, x0, v0, t0)
     }
 
     #[inline(always)]
-    fn step<V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-    ) -> Result<(), StepError> {
+    fn step<V: Vector, F: Force<V>>(&self, force: &F, state: &mut State<V>, dt: f64) -> StepResult {
         let a = state.carried[0].clone();
         let tau = self.theta * dt;
         // The unknown is a_θ: x_θ = x̂ + τ²/6·a_θ, v_θ = v̂ + τ/2·a_θ.
