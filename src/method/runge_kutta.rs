@@ -593,7 +593,9 @@ impl Tableau {
             (2, true) => {
                 self.advance_stages::<ESTIMATE, 2, true, V, F>(force, state, dt, error, structure)
             }
-            (_, true) => self.advance_coupled::<ESTIMATE, V, F>(force, state, dt, error),
+            (_, true) => {
+                self.advance_stages::<ESTIMATE, 0, true, V, F>(force, state, dt, error, structure)
+            }
             (1, false) => {
                 self.advance_stages::<ESTIMATE, 1, false, V, F>(force, state, dt, error, structure)
             }
@@ -601,22 +603,6 @@ impl Tableau {
                 self.advance_stages::<ESTIMATE, 0, false, V, F>(force, state, dt, error, structure)
             }
         }
-    }
-
-    /// Three or more coupled stages, out of line: a Newton iteration over
-    /// an `sn × sn` LU per step costs far more than the call, and inlined it
-    /// would be one more copy of that solver in every kernel and every
-    /// dispatch that steps a tableau.
-    #[inline(never)]
-    fn advance_coupled<const ESTIMATE: bool, V: Vector, F: Force<V>>(
-        &self,
-        force: &F,
-        state: &mut State<V>,
-        dt: f64,
-        error: &mut Option<ErrorEstimate<V>>,
-    ) -> Result<(), StepError> {
-        let structure = Structure::FullyImplicit;
-        self.advance_stages::<ESTIMATE, 0, true, V, F>(force, state, dt, error, structure)
     }
 
     /// [`Tableau::advance_estimating`] with `N` stages (the tableau's count,
