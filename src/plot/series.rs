@@ -17,7 +17,8 @@ pub(crate) fn builtin_methods(specs: &[&str]) -> Vec<Method> {
 
 /// The series index of each of `methods` (its colour, and in print its dash):
 /// a built-in method's place among the built-ins, so that it looks the same in
-/// every figure; other methods after them. Where two of `methods` would share
+/// every figure; other methods (files, members off the catalogue) from
+/// [`OTHERS_FROM`] on, in their order. Where two of `methods` would share
 /// a colour (more methods than a palette has), their place in `methods` instead.
 pub fn method_series(methods: &[Method]) -> Vec<usize> {
     const PALETTE: usize = 12;
@@ -28,7 +29,7 @@ pub fn method_series(methods: &[Method]) -> Vec<usize> {
         .map(|m| {
             builtin.iter().position(|b| b == m).unwrap_or_else(|| {
                 others += 1;
-                builtin.len() + others - 1
+                OTHERS_FROM + others - 1
             })
         })
         .collect();
@@ -41,6 +42,12 @@ pub fn method_series(methods: &[Method]) -> Vec<usize> {
         (0..methods.len()).collect()
     }
 }
+
+/// The first series index of a method that is not built in: fixed, not the
+/// catalogue's length, so that a built-in added at the catalogue's end
+/// recolours no figure of other methods. 34, the catalogue's length when the
+/// palette was fixed, keeps the colours the report has always had.
+const OTHERS_FROM: usize = 34;
 
 /// The dash of a curve past its method's stability limit (captions name it from here).
 pub(crate) const PAST_LIMIT_DASH: Dash = Dash::Dotted;

@@ -6,8 +6,8 @@
 use crate::common::{mat_mul, root, solve_dense, spectral_radius_at};
 use num_complex::Complex64;
 use steplab::analysis::{
-    Grid, Interval, Limit, LimitOptions, amplification_matrix, limits, rho_infinity, spectrum,
-    sweep, sweep_counts,
+    BuiltinSweep, Grid, Interval, Limit, LimitOptions, amplification_matrix, limits, rho_infinity,
+    spectrum, sweep,
 };
 use steplab::method::{Alpha, Integrator, Method};
 use steplab::scene::{BuiltinScene, Oscillator};
@@ -370,7 +370,14 @@ fn assert_stability_function(
             assert_eq!(p.class, Ok(class), "{name} at Ω = {}, δ = {d}", p.omega);
             counts[class as usize] += 1;
         }
-        let c = sweep_counts(method, &grid, 1e-12);
+        // Through the built-in dispatch: generic over `Method`, the count
+        // kernels would be compiled again here with every method inside.
+        let c = BuiltinSweep {
+            grid: &grid,
+            tol: 1e-12,
+            row_done: &|| {},
+        }
+        .counts(method);
         assert_eq!(
             [c.unstable, c.stable_oscillating, c.stable_monotone],
             counts,

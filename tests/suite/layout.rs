@@ -2,7 +2,7 @@
 //! only by its `layout`, gives the same sweep: the kernels of the declared
 //! size where the two agree, the point-by-point path where they do not.
 
-use steplab::analysis::{Grid, Interval, sweep_counts};
+use steplab::analysis::{BuiltinSweep, Grid, Interval, sweep_counts};
 use steplab::method::{Component, Integrator, Method, MethodInfo, Solve, State, XVA};
 use steplab::model::{Force, StepError, Vector};
 
@@ -97,7 +97,12 @@ fn a_carried_acceleration_sweeps_as_its_theory_says_whether_declared_or_not() {
     // Premise: the count is neither empty nor the whole grid.
     assert!(expected > 20 && expected < 200, "{expected}");
     let builtin: Method = "symplectic-euler".parse().unwrap();
-    let reference = sweep_counts(&builtin, &grid(), 1e-9);
+    let reference = BuiltinSweep {
+        grid: &grid(),
+        tol: 1e-9,
+        row_done: &|| {},
+    }
+    .counts(&builtin);
     assert_eq!(reference.unstable, expected);
     let declared = sweep_counts(&CarriedKick::<true>, &grid(), 1e-9);
     let undeclared = sweep_counts(&CarriedKick::<false>, &grid(), 1e-9);

@@ -39,7 +39,7 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
 use steplab::analysis::{
     BuiltinSweep, Class, ClassCounts, DEFAULT_TOLERANCE, Grid, Interval, Limit, LimitOptions,
-    limits, spectrum, sweep_counts,
+    limits, spectrum,
 };
 use steplab::method::{CATALOGUE, Entry, Method, Tableau, catalogue};
 
@@ -318,7 +318,7 @@ proptest! {
                 delta: if on_omega { still } else { span },
                 resolution: 8,
             };
-            let c = sweep_counts(&method, &grid, tol);
+            let c = BuiltinSweep { grid: &grid, tol, row_done: &|| {} }.counts(&method);
             let failing = if monotone { c.unstable + c.stable_oscillating } else { c.unstable };
             prop_assert_eq!(failing, 0, "{} {}: sweep of [{}, {}]: {:?}", method, name, s, top, c);
         }
