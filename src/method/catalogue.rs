@@ -409,6 +409,13 @@ pub const CATALOGUE: &[Entry] = &[
         false,
         "Bogacki and Shampine 1989, Appl. Math. Lett. 2",
     ),
+    single(
+        "heun",
+        "runge-kutta",
+        |_| Method::Tableau(Arc::new(Tableau::heun())),
+        false,
+        "Heun 1900, Z. Math. Phys. 45; Hairer, Nørsett, Wanner, Solving ODEs I, §II.1",
+    ),
 ];
 
 /// A method read from a file: its spec prefix, what it holds and its reader.

@@ -451,6 +451,21 @@ pub struct Tableau {
 }
 
 impl Tableau {
+    /// Heun's method (the explicit trapezoidal rule): `c = (0, 1)`,
+    /// `a₂₁ = 1`, `b = (1/2, 1/2)`; order 2, `R(z) = 1 + z + z²/2`.
+    pub fn heun() -> Self {
+        Tableau {
+            name: "heun".into(),
+            description: "explicit trapezoidal rule: q₊ = q + Δt/2·(f(q) + f(q + Δt·f(q))); unstable on oscillation".into(),
+            order: Some(2),
+            a: vec![vec![0.0, 0.0], vec![1.0, 0.0]],
+            b: vec![0.5, 0.5],
+            c: vec![0.0, 1.0],
+            b_embedded: None,
+            b_stretch: None,
+        }
+    }
+
     /// Implicit midpoint: one Gauss–Legendre stage, `a = 1/2`, `b = 1`, `c = 1/2`.
     pub fn implicit_midpoint() -> Self {
         Tableau {

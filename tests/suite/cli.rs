@@ -480,6 +480,7 @@ fn methods_lists_every_builtin_name() {
             "dopri5",
             "dop853",
             "bs3",
+            "heun",
         ]
     );
     // Every listed name parses back to the method.

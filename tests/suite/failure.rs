@@ -163,7 +163,7 @@ fn damping_just_inside_decays_and_just_outside_grows() {
         }
     }
     assert_eq!(
-        tested, 20,
+        tested, 21,
         "forward-euler, rk3, rk4, symplectic-euler, leapfrog, numerov, stormer-cowell4, velocity-verlet, position-verlet, \
          symplectic-euler-b, stormer-verlet, forest-ruth, yoshida4, yoshida6, pefrl, \
          blanes-moan-srkn6b, nystrom4, dopri5, dop853, bs3"

@@ -78,6 +78,31 @@ fn forward_euler_is_unconditionally_unstable_on_oscillation() {
     }
 }
 
+/// Heun (explicit trapezoidal): R(z) = 1 + z + z²/2. On oscillation
+/// ρ = |R(iΩ)| = √(1 + Ω⁴/4) > 1; on the damper R(−δ) = 1 − δ + δ²/2 is
+/// positive for every δ and at most 1 exactly for δ ≤ 2.
+#[test]
+fn heun_is_unstable_on_oscillation_and_monotone_to_delta_two() {
+    let heun = m("heun");
+    let l = limits(&heun, &LimitOptions::default());
+    assert_eq!(l.omega_stable, Limit::Finite(0.0));
+    assert_limit(l.delta_stable, 2.0, "heun δ stable");
+    assert_limit(l.delta_monotone, 2.0, "heun δ monotone");
+    for omega in [1e-3, 0.5, 2.0, 100.0, 1e6] {
+        let r = rho(&heun, omega, 0.0);
+        let theory = (1.0 + omega.powi(4) / 4.0).sqrt();
+        assert!(
+            relative_eq!(r, theory, max_relative = 1e-12),
+            "Ω={omega}: ρ={r}"
+        );
+    }
+    let tol = steplab::analysis::DEFAULT_TOLERANCE;
+    for (delta, monotone) in [(2.0 * (1.0 - 1e-6), true), (2.0 * (1.0 + 1e-6), false)] {
+        assert_eq!(is_monotone(&heun, 0.0, delta, tol), monotone, "δ={delta}");
+        assert_eq!(is_stable(&heun, 0.0, delta, tol), monotone, "δ={delta}");
+    }
+}
+
 #[test]
 fn backward_euler_is_stable_and_damps() {
     let be = m("backward-euler");

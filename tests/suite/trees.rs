@@ -465,7 +465,7 @@ fn built_in_methods_declare_the_order_their_trees_give() {
         }
         checked.push(info.name);
     }
-    assert_eq!(checked.len(), 17, "{checked:?}");
+    assert_eq!(checked.len(), 18, "{checked:?}");
 }
 
 #[test]
