@@ -45,8 +45,8 @@ pub fn method_series(methods: &[Method]) -> Vec<usize> {
 
 /// The first series index of a method that is not built in: fixed, not the
 /// catalogue's length, so that a built-in added at the catalogue's end
-/// recolours no figure of other methods. 34, the catalogue's length when the
-/// palette was fixed, keeps the colours the report has always had.
+/// recolours no figure of other methods. 34 puts the first such method on
+/// the palette's eleventh colour, the twelfth the second.
 const OTHERS_FROM: usize = 34;
 
 /// The dash of a curve past its method's stability limit (captions name it from here).
