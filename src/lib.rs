@@ -40,6 +40,7 @@ pub mod check;
 #[cfg(feature = "plot")]
 pub mod figure;
 pub mod input;
+pub mod linalg;
 pub(crate) mod math;
 pub mod method;
 pub mod model;

@@ -8,7 +8,7 @@
 use std::fmt;
 use std::ops::{Add, Mul, Sub};
 
-use faer::Mat;
+use crate::linalg::Matrix;
 
 /// A position or velocity: the minimum of linear algebra a step needs.
 ///
@@ -307,7 +307,7 @@ pub trait Force<V> {
     /// `∂a/∂x` and `∂a/∂v` at `(x, v, t)` as dense `n × n` matrices: what a
     /// fully implicit Runge–Kutta method needs to couple its stages. `None`
     /// (the default) makes such methods refuse the force.
-    fn jacobians(&self, x: &V, v: &V, t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+    fn jacobians(&self, x: &V, v: &V, t: f64) -> Option<(Matrix, Matrix)> {
         let _ = (x, v, t);
         None
     }
@@ -379,10 +379,10 @@ impl Force<f64> for LinearForce {
         }
         Ok(r / m)
     }
-    fn jacobians(&self, _x: &f64, _v: &f64, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+    fn jacobians(&self, _x: &f64, _v: &f64, _t: f64) -> Option<(Matrix, Matrix)> {
         Some((
-            Mat::from_fn(1, 1, |_, _| -self.k),
-            Mat::from_fn(1, 1, |_, _| -self.d),
+            Matrix::from_fn(1, 1, |_, _| -self.k),
+            Matrix::from_fn(1, 1, |_, _| -self.d),
         ))
     }
     fn diagonal_jacobians(&self, _x: &f64, _v: &f64, _t: f64) -> Option<(f64, f64)> {
@@ -422,9 +422,9 @@ impl Force<DVector> for LinearForce {
         }
         Ok(out)
     }
-    fn jacobians(&self, x: &DVector, _v: &DVector, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+    fn jacobians(&self, x: &DVector, _v: &DVector, _t: f64) -> Option<(Matrix, Matrix)> {
         let n = x.0.len();
-        let diagonal = |c: f64| Mat::from_fn(n, n, |i, j| if i == j { -c } else { 0.0 });
+        let diagonal = |c: f64| Matrix::from_fn(n, n, |i, j| if i == j { -c } else { 0.0 });
         Some((diagonal(self.k), diagonal(self.d)))
     }
     fn is_linear(&self) -> bool {
@@ -514,7 +514,7 @@ impl<V, F: Force<V> + ?Sized> Force<V> for Counted<'_, F> {
     }
     /// Counted as a linear solve: a fully implicit step factors its Newton
     /// matrix once per Jacobian.
-    fn jacobians(&self, x: &V, v: &V, t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+    fn jacobians(&self, x: &V, v: &V, t: f64) -> Option<(Matrix, Matrix)> {
         self.solves.set(self.solves.get() + 1);
         self.inner.jacobians(x, v, t)
     }

@@ -1,5 +1,5 @@
 //! Eigenvalues of amplification matrices: closed form for 2×2 (a few
-//! nanoseconds, what sweeps need), faer's dense eigensolver beyond, with the
+//! nanoseconds, what sweeps need), a dense QR iteration beyond ([`eigenvalues`]), with the
 //! two rules that keep larger states honest:
 //!
 //! - **Clusters.** A perturbation ε of a matrix moves a `k`-fold defective
@@ -14,8 +14,8 @@
 //!   root near 1 (the velocity's decay `1 − δ` at small δ) is not spoiled by
 //!   its coalescence with the rigid one.
 
+use crate::linalg::{Matrix, eigenvalues};
 use crate::math;
-use faer::Mat;
 use num_complex::Complex64;
 
 use super::linearise::{Amplification, MAX_STATE, Mat2};
@@ -156,12 +156,6 @@ impl Eig2 {
     }
 }
 
-/// The eigenvalues of a square matrix of any size (faer's real Schur form).
-pub fn eigenvalues(m: &Mat<f64>) -> Result<Vec<Complex64>, String> {
-    m.eigenvalues()
-        .map_err(|e| format!("eigenvalue computation failed: {e:?}"))
-}
-
 /// `ρ = max |λ|`.
 #[inline]
 pub fn spectral_radius(eigenvalues: &[Complex64]) -> f64 {
@@ -212,7 +206,7 @@ pub fn merge_clusters(eigenvalues: &mut [Complex64], scale: f64) {
 }
 
 impl Amplification {
-    /// The eigenvalues of `G`: closed form for 2×2; beyond, faer's on the
+    /// The eigenvalues of `G`: closed form for 2×2; beyond, the QR iteration's on the
     /// balanced matrix with coalescing roots merged, ordered by decreasing
     /// modulus (then by imaginary part, positive first).
     ///
@@ -252,7 +246,7 @@ impl Amplification {
     }
 }
 
-/// The eigenvalues of `G`: [`Eig2`] for 2×2; faer with clusters merged beyond,
+/// The eigenvalues of `G`: [`Eig2`] for 2×2; the QR iteration with clusters merged beyond,
 /// ordered by decreasing modulus (then by imaginary part, positive first).
 pub fn eigenvalues_of(g: &Amplification) -> Vec<Complex64> {
     if let Some(m) = g.mat2() {
@@ -278,9 +272,9 @@ pub fn eigenvalues_of(g: &Amplification) -> Vec<Complex64> {
 /// norm. Without it the mixed units of `(x, v, a)` (entries from Δt to Ω²)
 /// make `G` far from normal and cost its eigenvalues digits: ρ = 1 + 6e-13
 /// instead of 1 for generalized-α with ρ∞ = 1 at Ω = 40.
-pub fn balanced(g: &Amplification) -> Mat<f64> {
+pub fn balanced(g: &Amplification) -> Matrix {
     let n = g.size();
-    let mut m = g.to_faer();
+    let mut m = g.to_matrix();
     for _ in 0..100 {
         let mut changed = false;
         for i in 0..n {
@@ -353,7 +347,7 @@ pub fn characteristic_polynomial(g: &Amplification) -> Vec<f64> {
 }
 
 /// The roots of the monic `λ^n + c_{n−1}λ^{n−1} + … + c₀` (`c` low order first):
-/// closed form for degree 1 and 2 (no cancellation), faer on the companion matrix beyond.
+/// closed form for degree 1 and 2 (no cancellation), the QR iteration on the companion matrix beyond.
 pub fn polynomial_roots(c: &[f64]) -> Vec<Complex64> {
     match c.len() {
         0 => vec![],
@@ -362,7 +356,7 @@ pub fn polynomial_roots(c: &[f64]) -> Vec<Complex64> {
             .eigenvalues()
             .to_vec(),
         n => {
-            let companion = Mat::<f64>::from_fn(n, n, |i, j| {
+            let companion = Matrix::from_fn(n, n, |i, j| {
                 if i == 0 {
                     -c[n - 1 - j]
                 } else if i == j + 1 {

@@ -8,7 +8,7 @@
 
 use std::ops::Index;
 
-use faer::Mat;
+use crate::linalg::Matrix;
 
 use crate::method::{Integrator, State};
 use crate::model::{Force, LinearForce, StepError, Vector};
@@ -90,9 +90,9 @@ impl Amplification {
         })
     }
 
-    /// As a faer matrix.
-    pub fn to_faer(&self) -> Mat<f64> {
-        Mat::from_fn(self.size, self.size, |i, j| self.entries[i][j])
+    /// As a dense [`Matrix`].
+    pub fn to_matrix(&self) -> Matrix {
+        Matrix::from_fn(self.size, self.size, |i, j| self.entries[i][j])
     }
 
     /// The rows, as nested vectors (JSON).
@@ -210,7 +210,7 @@ pub fn amplification_matrix_n<M, V, F>(
     force: &F,
     zero: &V,
     dt: f64,
-) -> Result<Mat<f64>, StepError>
+) -> Result<Matrix, StepError>
 where
     M: Integrator + ?Sized,
     V: Vector,
@@ -219,7 +219,7 @@ where
     let n = zero.dim();
     let layout = method.layout();
     let size = layout.len() * n;
-    let mut g = Mat::<f64>::zeros(size, size);
+    let mut g = Matrix::zeros(size, size);
     for (pj, probe) in layout.iter().enumerate() {
         for c in 0..n {
             let mut state = State::new(zero.clone(), zero.clone(), 0.0);

@@ -35,7 +35,7 @@ pub use sweep::{BuiltinSweep, ClassCounts, Grid, Interval, SweepPoint, sweep, sw
 #[doc(hidden)]
 pub mod internals {
     pub use super::decision::{Decision3, Decision4};
-    pub use super::eigen::{deflated_eigenvalues, deflated_quadratic, eigenvalues};
+    pub use super::eigen::{deflated_eigenvalues, deflated_quadratic};
     pub use super::exact::{exact_propagator, step_error};
     pub use super::invariant::{
         conserved_form_energy_bound, energy_error_bounds, energy_errors, invariant_quadratic,

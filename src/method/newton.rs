@@ -10,6 +10,7 @@
 //! Newton's method on `R(u) = u − b − s·a(…)` needs
 //! `∂R/∂u = I − s·cx·∂a/∂x − s·cv·∂a/∂v`, which [`Force::solve_linearised`] inverts.
 
+use crate::linalg::{Lu, Matrix};
 use crate::model::{Force, StepError, Vector};
 
 /// Most Newton iterations before a step is declared failed.
@@ -174,7 +175,7 @@ fn newton_entry(diagonal: bool, a2: f64, a: f64, dt: f64, (jx, jv): (f64, f64)) 
 /// components, the lanes of a sweep) as two vectors, or dense.
 enum Jacobians<V> {
     Diagonal(V, V),
-    Dense(faer::Mat<f64>, faer::Mat<f64>),
+    Dense(Matrix, Matrix),
 }
 
 impl<V: Vector> Jacobians<V> {
@@ -222,8 +223,8 @@ impl<V: Vector> Jacobians<V> {
 /// independent `s × s` systems, one per component (so that a component's
 /// result does not depend on its neighbours, bit for bit): two stages by
 /// Cramer's rule on lanes ([`solve_two`]), up to [`SMALL`] by Gaussian
-/// elimination on the stack, beyond by faer's LU; dense
-/// ones one `sn × sn` LU (faer) per step. Writes the stage velocities `V_i`
+/// elimination on the stack, beyond by an LU ([`Lu`]); dense
+/// ones one `sn × sn` LU per step. Writes the stage velocities `V_i`
 /// to `velocities` and the accelerations `K_i` to `k` (both `s` long).
 #[inline(always)]
 pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
@@ -235,8 +236,6 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
     velocities: &mut [V],
     k: &mut [V],
 ) -> Result<(), StepError> {
-    use faer::Mat;
-
     let s = c.len();
     let n = x.dim();
     let jacobians = Jacobians::of(force, x, v, t)?;
@@ -246,19 +245,18 @@ pub(crate) fn coupled_stages<V: Vector, F: Force<V>>(
         newton_entry(i == j && p == q, a2(i, j), a[i][j], dt, jacobians.at(p, q))
     };
     // Up to SMALL stages with diagonal Jacobians, nothing is allocated: a
-    // sweep steps millions of times, and a faer LU, matrices of Jacobians or
+    // sweep steps millions of times, and a heap-held LU, matrices of Jacobians or
     // stages in `Vec`s would cost more than the arithmetic of the step.
     let small = diagonal && s <= SMALL;
     let lus: Vec<_> = if small {
         Vec::new()
     } else if diagonal {
         (0..n)
-            .map(|p| Mat::<f64>::from_fn(s, s, |i, j| entry(p, p, i, j)).partial_piv_lu())
+            .map(|p| Lu::new(Matrix::from_fn(s, s, |i, j| entry(p, p, i, j))))
             .collect()
     } else {
-        let full =
-            Mat::<f64>::from_fn(s * n, s * n, |r, col| entry(r % n, col % n, r / n, col / n));
-        vec![full.partial_piv_lu()]
+        let full = Matrix::from_fn(s * n, s * n, |r, col| entry(r % n, col % n, r / n, col / n));
+        vec![Lu::new(full)]
     };
     let mut a2s = [[0.0; SMALL]; SMALL];
     if small {
@@ -351,18 +349,15 @@ struct NewtonSystem<'a, V> {
     /// `A²` for up to [`SMALL`] stages.
     a2s: [[f64; SMALL]; SMALL],
     dt: f64,
-    /// Beyond the small case: whether diagonal, and faer's LUs (one per
+    /// Beyond the small case: whether diagonal, and the LUs (one per
     /// component, or one for the whole `sn × sn` system).
-    lus: Option<(bool, &'a [faer::linalg::solvers::PartialPivLu<f64>])>,
+    lus: Option<(bool, &'a [Lu])>,
 }
 
 impl<V: Vector> NewtonSystem<'_, V> {
     /// Solves the Newton system for `rhs[i][p]` (stage i, component p) in place.
     #[inline(always)]
     fn solve(&self, rhs: &mut [V]) {
-        use faer::Mat;
-        use faer::linalg::solvers::Solve;
-
         let (s, n, dt, a, a2s) = (rhs.len(), rhs[0].dim(), self.dt, self.a, &self.a2s);
         let Some((diagonal, lus)) = self.lus else {
             // `entry(p, p, i, j)`, with A² and the component's Jacobians read once.
@@ -397,19 +392,22 @@ impl<V: Vector> NewtonSystem<'_, V> {
             }
             return;
         };
-        let mut column = Mat::<f64>::from_fn(s * n, 1, |r, _| rhs[r / n].component(r % n));
+        let mut column: Vec<f64> = (0..s * n).map(|r| rhs[r / n].component(r % n)).collect();
         if diagonal {
+            let mut part = vec![0.0; s];
             for (p, lu) in lus.iter().enumerate() {
-                let mut part = Mat::<f64>::from_fn(s, 1, |i, _| column[(i * n + p, 0)]);
-                lu.solve_in_place(part.as_mut());
-                for i in 0..s {
-                    column[(i * n + p, 0)] = part[(i, 0)];
+                for (i, e) in part.iter_mut().enumerate() {
+                    *e = column[i * n + p];
+                }
+                lu.solve_in_place(&mut part);
+                for (i, e) in part.iter().enumerate() {
+                    column[i * n + p] = *e;
                 }
             }
         } else {
-            lus[0].solve_in_place(column.as_mut());
+            lus[0].solve_in_place(&mut column);
         }
-        for (r, value) in column.col(0).iter().enumerate() {
+        for (r, value) in column.iter().enumerate() {
             rhs[r / n].set_component(r % n, *value);
         }
     }

@@ -418,7 +418,7 @@ pub enum Structure {
     Explicit,
     /// `a` lower triangular with a nonzero diagonal: one implicit stage at a time.
     DiagonallyImplicit,
-    /// Anything else: all stages coupled, one faer solve per Newton iteration.
+    /// Anything else: all stages coupled, one LU solve per Newton iteration.
     FullyImplicit,
 }
 

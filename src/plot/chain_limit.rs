@@ -122,7 +122,7 @@ fn caption(drawn: &[String], worst: f64, unconditional: &[String], unstable: &[S
     } else {
         format!(
             "Lines: the largest stable Δt of the whole chain of N unit masses and springs k = 1, from the eigenvalues \
-             (faer) of its 2N × 2N amplification matrix, for {}. Dots: the single-oscillator limit at the chain's \
+             (QR iteration) of its 2N × 2N amplification matrix, for {}. Dots: the single-oscillator limit at the chain's \
              highest mode, Ω_stable/ω_max with ω_max = 2√k·sin(Nπ/(2(N+1))). They agree to a relative {worst:.1e}: a \
              coupled system is as stable as its stiffest mode.",
             phrase(drawn)

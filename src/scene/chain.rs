@@ -1,8 +1,7 @@
 //! N particles joined by springs between fixed ends, optional damping.
 
+use crate::linalg::{Lu, Matrix};
 use crate::math;
-use faer::Mat;
-use faer::linalg::solvers::Solve;
 
 use super::Scene;
 use crate::model::{DVector, Force, StepError, shared_force};
@@ -46,7 +45,7 @@ impl Force<DVector> for ChainForce {
     /// diagonal `b = 1 + cv·d + 2cx·k`, off-diagonals `c = −cx·k`. When the
     /// matrix is strictly diagonally dominant (`|b| > 2|c|`, every implicit
     /// method here with `cx, cv ≥ 0`) the Thomas algorithm solves it in O(N)
-    /// without pivoting, stably; otherwise faer's dense LU with partial pivoting.
+    /// without pivoting, stably; otherwise a dense LU with partial pivoting.
     fn solve_linearised(
         &self,
         _x: &DVector,
@@ -61,14 +60,14 @@ impl Force<DVector> for ChainForce {
         let y = if b.abs() > 2.0 * c.abs() {
             tridiagonal_solve(b, c, &r.0)
         } else {
-            let m = Mat::<f64>::from_fn(n, n, |i, j| match i.abs_diff(j) {
+            let m = Matrix::from_fn(n, n, |i, j| match i.abs_diff(j) {
                 0 => b,
                 1 => c,
                 _ => 0.0,
             });
-            let mut rhs = Mat::<f64>::from_fn(n, 1, |i, _| r.0[i]);
-            m.partial_piv_lu().solve_in_place(rhs.as_mut());
-            (0..n).map(|i| rhs[(i, 0)]).collect()
+            let mut y = r.0.clone();
+            Lu::new(m).solve_in_place(&mut y);
+            y
         };
         if y.iter().all(|c| c.is_finite()) {
             Ok(DVector(y))
@@ -76,15 +75,15 @@ impl Force<DVector> for ChainForce {
             Err(StepError::Singular)
         }
     }
-    fn jacobians(&self, x: &DVector, _v: &DVector, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+    fn jacobians(&self, x: &DVector, _v: &DVector, _t: f64) -> Option<(Matrix, Matrix)> {
         let n = x.0.len();
         Some((
-            Mat::from_fn(n, n, |i, j| match i.abs_diff(j) {
+            Matrix::from_fn(n, n, |i, j| match i.abs_diff(j) {
                 0 => -2.0 * self.k,
                 1 => self.k,
                 _ => 0.0,
             }),
-            Mat::from_fn(n, n, |i, j| if i == j { -self.d } else { 0.0 }),
+            Matrix::from_fn(n, n, |i, j| if i == j { -self.d } else { 0.0 }),
         ))
     }
     fn is_linear(&self) -> bool {
@@ -168,15 +167,17 @@ impl Scene for Chain {
 }
 
 /// The largest Δt with `ρ(G) ≤ 1 + tol` for the whole chain, from the
-/// `2N × 2N` amplification matrix of the method's step (eigenvalues by faer).
+/// `2N × 2N` amplification matrix of the method's step (eigenvalues by
+/// [`linalg`](crate::linalg)'s QR iteration).
 /// Theory: the single-oscillator limit at the highest mode, `Ω_stable / ω_max`.
 pub fn step_limit<M: crate::method::Integrator>(
     method: &M,
     chain: &Chain,
     options: &crate::analysis::LimitOptions,
 ) -> crate::analysis::Limit {
-    use crate::analysis::internals::{eigenvalues, limit_of};
+    use crate::analysis::internals::limit_of;
     use crate::analysis::{amplification_matrix_n, spectral_radius};
+    use crate::linalg::eigenvalues;
     let zero = DVector::zeros(chain.n);
     limit_of(
         |dt, tol| {

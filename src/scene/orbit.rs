@@ -1,8 +1,8 @@
 //! The notes' example: a planet around a fixed sun at the origin, full
 //! inverse-square gravity, in 2D. Exact solution through Kepler's equation.
 
+use crate::linalg::Matrix;
 use crate::math;
-use faer::Mat;
 
 use super::Scene;
 use super::Vec2;
@@ -48,16 +48,16 @@ impl Force<Vec2> for KeplerForce {
             (m[0][0] * r.0[1] - m[1][0] * r.0[0]) / det,
         ]))
     }
-    fn jacobians(&self, x: &Vec2, _v: &Vec2, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+    fn jacobians(&self, x: &Vec2, _v: &Vec2, _t: f64) -> Option<(Matrix, Matrix)> {
         let [px, py] = x.0;
         let r2 = px * px + py * py;
         let r5 = r2 * r2 * r2.sqrt();
         let p = [px, py];
         Some((
-            Mat::from_fn(2, 2, |i, j| {
+            Matrix::from_fn(2, 2, |i, j| {
                 (3.0 * p[i] * p[j] - if i == j { r2 } else { 0.0 }) / r5
             }),
-            Mat::zeros(2, 2),
+            Matrix::zeros(2, 2),
         ))
     }
     fn is_velocity_free(&self) -> bool {

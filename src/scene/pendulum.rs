@@ -6,7 +6,7 @@
 use crate::math;
 use std::f64::consts::{PI, TAU};
 
-use faer::Mat;
+use crate::linalg::Matrix;
 
 use super::Scene;
 use super::elliptic::Modulus;
@@ -42,9 +42,12 @@ impl Force<f64> for PendulumForce {
         }
         Ok(r / m)
     }
-    fn jacobians(&self, x: &f64, v: &f64, t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+    fn jacobians(&self, x: &f64, v: &f64, t: f64) -> Option<(Matrix, Matrix)> {
         let (ax, av) = self.diagonal_jacobians(x, v, t)?;
-        Some((Mat::from_fn(1, 1, |_, _| ax), Mat::from_fn(1, 1, |_, _| av)))
+        Some((
+            Matrix::from_fn(1, 1, |_, _| ax),
+            Matrix::from_fn(1, 1, |_, _| av),
+        ))
     }
     fn diagonal_jacobians(&self, x: &f64, _v: &f64, _t: f64) -> Option<(f64, f64)> {
         Some((-self.omega0_squared * math::cos(*x), 0.0))

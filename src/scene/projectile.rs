@@ -1,6 +1,6 @@
 //! Constant gravity in 2D: the notes' first test equation.
 
-use faer::Mat;
+use crate::linalg::Matrix;
 
 use super::Scene;
 use super::Vec2;
@@ -34,10 +34,10 @@ impl Force<Vec2> for GravityDrag {
         let m = 1.0 + cv * self.c;
         Ok(Vec2([r.0[0] / m, r.0[1] / m]))
     }
-    fn jacobians(&self, _x: &Vec2, _v: &Vec2, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+    fn jacobians(&self, _x: &Vec2, _v: &Vec2, _t: f64) -> Option<(Matrix, Matrix)> {
         Some((
-            Mat::zeros(2, 2),
-            Mat::from_fn(2, 2, |i, j| if i == j { -self.c } else { 0.0 }),
+            Matrix::zeros(2, 2),
+            Matrix::from_fn(2, 2, |i, j| if i == j { -self.c } else { 0.0 }),
         ))
     }
     fn is_linear(&self) -> bool {

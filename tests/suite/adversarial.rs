@@ -227,13 +227,13 @@ fn no_order_is_fitted_through_runs_that_lost_the_motion() {
 /// every δ and passes 1 at δ ≈ 2.7853; forward Euler's 1 − δ passes −1 at 2.
 #[test]
 fn at_omega_zero_a_root_of_any_size_decides_the_class() {
-    use steplab::analysis::internals::eigenvalues;
     use steplab::analysis::{Class, DEFAULT_TOLERANCE, amplification_matrix, classify};
+    use steplab::linalg::eigenvalues;
     use steplab::method::{CATALOGUE, Method};
     let tol = DEFAULT_TOLERANCE;
     let class = |m: &Method, delta: f64| {
         let g = amplification_matrix(m, 0.0, delta).unwrap();
-        let rho = eigenvalues(&g.to_faer())
+        let rho = eigenvalues(&g.to_matrix())
             .unwrap()
             .iter()
             .fold(0.0_f64, |r, l| r.max(l.norm()));

@@ -200,7 +200,7 @@ fn kernels_agree_with_eig(grid: &Grid, every_class: bool) {
 }
 
 /// The 3×3 class from the characteristic polynomial (Jury's conditions,
-/// the discriminant, Descartes' rule) against the class from faer's
+/// the discriminant, Descartes' rule) against the class from the QR iteration's
 /// eigenvalues — two independent algorithms — wherever the polynomial
 /// claims to decide, for the 3×3 families over the plane from Ω = 1e-6 to
 /// 1e8; and it must decide almost everywhere, or the sweep would not be fast.

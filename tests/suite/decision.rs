@@ -3,7 +3,7 @@
 //! eigenvalues are known by construction: companion matrices of polynomials
 //! with chosen dyadic roots (their coefficients are exact in `f64`), on both
 //! sides of every boundary — `|λ| = 1`, `λ = 0`, `Im λ = 0` — and, for BDF2's
-//! 4×4 `G`, against faer's eigenvalues over the plane.
+//! 4×4 `G`, against the QR iteration's eigenvalues over the plane.
 
 use num_complex::Complex64;
 use steplab::analysis::internals::{Decision3, Decision4};
@@ -154,7 +154,7 @@ fn the_quartic_decision_gives_the_rule_s_class_on_both_sides_of_each_boundary() 
         let g = companion(&roots);
         let expected = rule(&roots, 1e-12);
         assert_eq!(decide(&g, 1e-12), Some(expected), "{name}: {:?}", roots);
-        // The whole pipeline (faer where the polynomial declines) too.
+        // The whole pipeline (the QR iteration where the polynomial declines) too.
         assert_eq!(class_of_matrix(&g, 1.0, 1e-12), expected, "{name}");
     }
     // The classes the cases were built to have: both sides of each boundary.
@@ -207,7 +207,7 @@ fn a_pair_within_a_large_tolerance_of_the_axis_is_real_for_cubic_and_quartic() {
     }
 }
 
-/// BDF2's `G` on `(x, v, x₋, v₋)`: wherever the quartic decides, faer's
+/// BDF2's `G` on `(x, v, x₋, v₋)`: wherever the quartic decides, the QR iteration's
 /// eigenvalues (an independent algorithm) give the same class, from Ω = 1e-6
 /// to 1e8; and it decides almost everywhere on (0, 4]², or the sweep would
 /// not be fast.

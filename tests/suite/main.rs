@@ -28,6 +28,7 @@ mod interior;
 mod large_omega;
 mod layout;
 mod limits;
+mod linalg;
 mod nystrom;
 mod paths_and_families;
 mod pendulum;

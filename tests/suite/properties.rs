@@ -1,16 +1,17 @@
 //! The seed's other claims: exactness under constant acceleration, area
 //! preservation, Newmark(1/4, 1/2) = trapezoidal, period error and damping in
-//! closed form, measured cost, and the n-dimensional path through faer.
+//! closed form, measured cost, and the n-dimensional path through the QR iteration.
 
 use crate::common;
 
 use approx::relative_eq;
 
 use num_complex::Complex64;
-use steplab::analysis::internals::{eigenvalues, exact_propagator, step_error};
+use steplab::analysis::internals::{exact_propagator, step_error};
 use steplab::analysis::{
     Amplification, amplification_matrix, amplification_matrix_n, cost_per_step, spectrum,
 };
+use steplab::linalg::eigenvalues;
 use steplab::method::{Integrator, Method, Newmark};
 use steplab::model::{DVector, LinearForce};
 
@@ -302,7 +303,7 @@ fn costs_are_measured_from_the_step() {
 }
 
 #[test]
-fn coupled_path_through_faer_agrees_with_the_scalar_closed_form() {
+fn coupled_path_through_the_qr_iteration_agrees_with_the_scalar_closed_form() {
     // Three identical, independent oscillators: G is 6×6 with each 2×2
     // eigenvalue three times.
     let force = LinearForce::spring(1.3 * 1.3, 0.4);
@@ -321,7 +322,7 @@ fn coupled_path_through_faer_agrees_with_the_scalar_closed_form() {
 }
 
 #[test]
-fn closed_form_eigenvalues_match_faer() {
+fn closed_form_eigenvalues_match_the_qr_iteration() {
     let mats = [
         [[1.0, 2.0], [3.0, 4.0]],
         [[0.5, -1.0], [1.0, 0.5]],
@@ -329,7 +330,7 @@ fn closed_form_eigenvalues_match_faer() {
         [[-1.0, 0.0], [0.0, -1.0]],
     ];
     for g in mats {
-        let fm = faer::Mat::<f64>::from_fn(2, 2, |i, j| g[i][j]);
+        let fm = steplab::linalg::Matrix::from_fn(2, 2, |i, j| g[i][j]);
         let mut f = eigenvalues(&fm).unwrap();
         let mut c = Amplification::from_rows(&[&g[0], &g[1]]).eigenvalues();
         let key = |a: &Complex64, b: &Complex64| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im));

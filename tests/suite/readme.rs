@@ -6,9 +6,9 @@
 //! read back: an SVG must parse and hold a legend and both axis titles, a
 //! PNG must decode, a CSV must have a header and rows of its width.
 //!
-//! Written here rather than with trycmd: its dev-dependencies change the
-//! features of crates faer shares, so `cargo test --release` would rebuild
-//! faer instead of reusing the release build (measured: 50 crates rebuilt).
+//! Written here rather than with trycmd: its dependencies change the
+//! features of crates the release build shares, so `cargo test --release`
+//! would rebuild those instead of reusing the release build.
 
 use std::process::Command;
 

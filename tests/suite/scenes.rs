@@ -300,8 +300,16 @@ impl steplab::model::Force<f64> for Forcing {
     ) -> Result<f64, steplab::model::StepError> {
         Ok(*r)
     }
-    fn jacobians(&self, _x: &f64, _v: &f64, _t: f64) -> Option<(faer::Mat<f64>, faer::Mat<f64>)> {
-        Some((faer::Mat::zeros(1, 1), faer::Mat::zeros(1, 1)))
+    fn jacobians(
+        &self,
+        _x: &f64,
+        _v: &f64,
+        _t: f64,
+    ) -> Option<(steplab::linalg::Matrix, steplab::linalg::Matrix)> {
+        Some((
+            steplab::linalg::Matrix::zeros(1, 1),
+            steplab::linalg::Matrix::zeros(1, 1),
+        ))
     }
     fn is_linear(&self) -> bool {
         true

@@ -10,7 +10,7 @@
 //! round-off of a boundary, overflow, a failed step — go through the scalar
 //! classification one at a time, as `eig` does, so both agree bit for bit.
 
-use faer::Mat;
+use crate::linalg::Matrix;
 
 use super::{ClassCounts, Grid, SweepPoint, class_at, classify_point, point_of};
 use crate::analysis::decision::{Decision2, polynomial_decision};
@@ -56,10 +56,10 @@ impl<const L: usize> Force<Lanes<L>> for LaneSprings<L> {
         }
         Ok(Lanes(std::array::from_fn(|l| r.0[l] / m[l])))
     }
-    fn jacobians(&self, _x: &Lanes<L>, _v: &Lanes<L>, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+    fn jacobians(&self, _x: &Lanes<L>, _v: &Lanes<L>, _t: f64) -> Option<(Matrix, Matrix)> {
         Some((
-            Mat::from_fn(L, L, |i, j| if i == j { -self.k[i] } else { 0.0 }),
-            Mat::from_fn(L, L, |i, j| if i == j { -self.d[i] } else { 0.0 }),
+            Matrix::from_fn(L, L, |i, j| if i == j { -self.k[i] } else { 0.0 }),
+            Matrix::from_fn(L, L, |i, j| if i == j { -self.d[i] } else { 0.0 }),
         ))
     }
     #[inline(always)]

@@ -2,7 +2,7 @@
 //! side by side in the lanes of [`Lanes`], by the method's own step on the
 //! lane force [`LaneGravityDrag`]; the last few one at a time on [`Vec2`].
 
-use faer::Mat;
+use crate::linalg::Matrix;
 
 use super::GRAVITY;
 use crate::method::{Integrator, State};
@@ -125,10 +125,10 @@ impl<const L: usize> Force<Lanes<L>> for LaneGravityDrag<L> {
             r.0[l] / (1.0 + cv * self.c[l])
         })))
     }
-    fn jacobians(&self, _x: &Lanes<L>, _v: &Lanes<L>, _t: f64) -> Option<(Mat<f64>, Mat<f64>)> {
+    fn jacobians(&self, _x: &Lanes<L>, _v: &Lanes<L>, _t: f64) -> Option<(Matrix, Matrix)> {
         Some((
-            Mat::zeros(L, L),
-            Mat::from_fn(L, L, |i, j| if i == j { -self.c[i] } else { 0.0 }),
+            Matrix::zeros(L, L),
+            Matrix::from_fn(L, L, |i, j| if i == j { -self.c[i] } else { 0.0 }),
         ))
     }
     fn is_linear(&self) -> bool {
