@@ -177,24 +177,32 @@ impl Lu {
     }
 }
 
-/// Sweeps of the QR iteration allowed for one eigenvalue (or pair) to
-/// deflate before the matrix is declared beyond it, as EISPACK's `hqr`.
-const MAX_QR_SWEEPS: usize = 30;
+/// Sweeps of the QR iteration allowed in all, per row of the matrix (with at
+/// least 10 rows counted), as LAPACK's `dlahqr` (`ITMAX = 30·max(10, n)`).
+const QR_SWEEPS_PER_ROW: usize = 30;
+
+/// Sweeps without a deflation after which an exceptional shift is taken, as
+/// `dlahqr`'s `KEXSH`.
+const EXCEPTIONAL_EVERY: usize = 10;
 
 /// The eigenvalues of a real square matrix, in no particular order.
 ///
-/// Householder reduction to upper Hessenberg form (EISPACK `orthes`), then
-/// Francis' implicit double-shift QR iteration (EISPACK `hqr`; Wilkinson &
-/// Reinsch, *Handbook for Automatic Computation* II, contribution II/14;
-/// *Numerical Recipes*, 3rd ed., §11.6), with exceptional shifts after 10
-/// and 20 sweeps. A subdiagonal entry deflates when it is below `ε` times
-/// its two diagonal neighbours. Both stages are orthogonal similarity
-/// transformations, so the eigenvalues carry a round-off of order
-/// `ε·‖A‖` divided by their condition number: balance a badly scaled matrix
-/// first ([`balanced`](crate::analysis::internals::balanced)).
+/// The matrix is first scaled by a power of two (exact) to largest entry
+/// about 1, so that no product of entries overflows or underflows; the
+/// eigenvalues are scaled back. Then Householder reduction to upper
+/// Hessenberg form (EISPACK `orthes`) and Francis' implicit double-shift QR
+/// iteration (EISPACK `hqr`; Wilkinson & Reinsch, *Handbook for Automatic
+/// Computation* II, contribution II/14; *Numerical Recipes*, 3rd ed.,
+/// §11.6). A subdiagonal entry deflates when it is below `ε` times its two
+/// diagonal neighbours. Every 10 sweeps without a deflation an exceptional
+/// shift is taken, from the bottom of the active block and the top in turn,
+/// and at most `30·max(10, n)` sweeps are taken in all (both as LAPACK's
+/// `dlahqr`). Both stages are orthogonal similarity transformations, so each
+/// eigenvalue carries a round-off of order `ε·‖A‖` times its condition
+/// number; steplab balances its amplification matrices first (their units
+/// mix Δt and Ω²).
 ///
-/// An error for a non-finite entry or when an eigenvalue has not deflated
-/// after 30 sweeps.
+/// An error for a non-finite entry or when the sweeps run out.
 ///
 /// ```
 /// use steplab::linalg::{Matrix, eigenvalues};
@@ -217,56 +225,102 @@ pub fn eigenvalues(m: &Matrix) -> Result<Vec<Complex64>, String> {
         return Err("the matrix has an entry that is not finite".into());
     }
     let mut a = m.clone();
+    let exponent = unit_scale(&mut a);
     hessenberg(&mut a);
     let mut out = vec![Complex64::new(0.0, 0.0); n];
     let norm: f64 = (0..n)
         .flat_map(|i| (i.saturating_sub(1)..n).map(move |j| (i, j)))
         .map(|(i, j)| a[(i, j)].abs())
         .sum();
-    // The shift accumulated by exceptional shifts, added back to each root.
-    let mut shift = 0.0;
-    // `hi + 1` rows and columns are still active.
+    let budget = QR_SWEEPS_PER_ROW * n.max(10);
+    let mut total = 0;
+    // `active` rows and columns are still to deflate.
     let mut active = n;
     while active > 0 {
         let hi = active - 1;
-        let mut sweeps = 0;
+        let mut since_deflation = 0;
         loop {
             let lo = deflation_point(&mut a, hi, norm);
             let x = a[(hi, hi)];
             if lo == hi {
-                out[hi] = Complex64::new(x + shift, 0.0);
+                out[hi] = Complex64::new(x, 0.0);
                 active -= 1;
                 break;
             }
             let y = a[(hi - 1, hi - 1)];
             let w = a[(hi, hi - 1)] * a[(hi - 1, hi)];
             if lo == hi - 1 {
-                [out[hi - 1], out[hi]] = block_roots(x + shift, y - x, w);
+                [out[hi - 1], out[hi]] = block_roots(x, y - x, w);
                 active -= 2;
                 break;
             }
-            if sweeps == MAX_QR_SWEEPS {
+            if total == budget {
                 return Err(format!(
-                    "the QR iteration did not converge in {MAX_QR_SWEEPS} sweeps"
+                    "the QR iteration did not converge in {budget} sweeps"
                 ));
             }
-            let (mut x, mut y, mut w) = (x, y, w);
-            if sweeps == 10 || sweeps == 20 {
-                // Exceptional shift: breaks a cycle of the standard shifts.
-                shift += x;
-                for i in 0..=hi {
-                    a[(i, i)] -= x;
-                }
-                let s = a[(hi, hi - 1)].abs() + a[(hi - 1, hi - 2)].abs();
-                x = 0.75 * s;
-                y = x;
-                w = -0.4375 * s * s;
-            }
-            sweeps += 1;
-            double_shift_sweep(&mut a, lo, hi, (x, y, w));
+            since_deflation += 1;
+            total += 1;
+            let shifts = if since_deflation % EXCEPTIONAL_EVERY == 0 {
+                // Exceptional shifts c + (3/4 ± 0.66i)·s: break a cycle of
+                // the standard ones (the cyclic permutation's are 0).
+                let (c, s) = if since_deflation % (2 * EXCEPTIONAL_EVERY) == 0 {
+                    (
+                        a[(lo, lo)],
+                        a[(lo + 1, lo)].abs() + a[(lo + 2, lo + 1)].abs(),
+                    )
+                } else {
+                    (x, a[(hi, hi - 1)].abs() + a[(hi - 1, hi - 2)].abs())
+                };
+                (c + 0.75 * s, c + 0.75 * s, -0.4375 * s * s)
+            } else {
+                (x, y, w)
+            };
+            double_shift_sweep(&mut a, lo, hi, shifts);
         }
     }
-    Ok(out)
+    let back = |l: Complex64| {
+        Complex64::new(
+            scale_by_power_of_two(l.re, exponent),
+            scale_by_power_of_two(l.im, exponent),
+        )
+    };
+    Ok(out.into_iter().map(back).collect())
+}
+
+/// Scales `a` by `2^−e` so that its largest entry lies in [1, 2), and
+/// returns `e` (0 for the zero matrix). Exact but for entries that land
+/// among the subnormals, far below `ε` times the largest.
+fn unit_scale(a: &mut Matrix) -> i32 {
+    let largest = a.entries.iter().fold(0.0_f64, |m, e| m.max(e.abs()));
+    if largest == 0.0 {
+        return 0;
+    }
+    let exponent = binary_exponent(largest);
+    for e in &mut a.entries {
+        *e = scale_by_power_of_two(*e, -exponent);
+    }
+    exponent
+}
+
+/// `e` with `2^e ≤ |x| < 2^(e+1)`, for finite non-zero `x` (subnormals too).
+fn binary_exponent(x: f64) -> i32 {
+    let bits = x.abs().to_bits();
+    let field = ((bits >> 52) & 0x7ff) as i32;
+    if field == 0 {
+        // Subnormal: the leading one of the fraction sets the exponent.
+        -1023 - (bits.leading_zeros() as i32 - 12)
+    } else {
+        field - 1023
+    }
+}
+
+/// `x·2^e`, exact unless the result overflows or is subnormal: in at most
+/// two factors that are themselves normal numbers.
+fn scale_by_power_of_two(x: f64, e: i32) -> f64 {
+    let factor = |e: i32| f64::from_bits(((e + 1023) as u64) << 52);
+    let half = e / 2;
+    x * factor(half) * factor(e - half)
 }
 
 /// The lowest row `lo ≤ hi` such that rows `lo..=hi` of the Hessenberg

@@ -283,3 +283,26 @@ fn the_deflated_quadratics_round_off_bounds_are_positive_and_small() {
         }
     }
 }
+
+/// BDF2 on the critical line δ = 2Ω: the oscillator's eigenvalue −√K is
+/// double, and BDF2 maps it to the roots of (3/2 + Ω)ζ² − 2ζ + 1/2 = 0, a
+/// complex pair for Ω > 1/2 with |ζ|² = 1/(3 + 2Ω), each twice: `G` is
+/// defective there, a case the QR iteration must converge on. The merged
+/// mean of each pair carries a round-off of order ε times `G`'s entries (Ω).
+#[test]
+fn bdf2_on_the_critical_line_has_the_closed_form_spectral_radius() {
+    use steplab::analysis::amplification_matrix;
+    let bdf2: steplab::method::Method = "bdf2".parse().unwrap();
+    for k in 0..=100 {
+        let omega = 10f64.powf(k as f64 / 20.0);
+        let rho = amplification_matrix(&bdf2, omega, 2.0 * omega)
+            .unwrap()
+            .spectral_radius();
+        let expected = 1.0 / (3.0 + 2.0 * omega).sqrt();
+        let tol = 64.0 * f64::EPSILON * (1.0 + omega);
+        assert!(
+            (rho / expected - 1.0).abs() <= tol,
+            "Ω = {omega}: ρ = {rho}, 1/√(3 + 2Ω) = {expected}"
+        );
+    }
+}

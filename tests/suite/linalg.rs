@@ -229,3 +229,72 @@ fn lu_solves_general_systems_to_round_off_and_a_singular_one_to_no_finite_answer
     Lu::new(singular).solve_in_place(&mut b);
     assert!(b.iter().any(|e| !e.is_finite()), "{b:?}");
 }
+
+#[test]
+fn scaling_by_a_power_of_two_scales_the_eigenvalues_exactly_across_the_range() {
+    // (2^k·A) has the eigenvalues 2^k·λ: the computation must not depend on
+    // the scale, even where products of entries would overflow or underflow.
+    let mut seq = Sequence(13);
+    let random = Matrix::from_fn(5, 5, |_, _| seq.next());
+    let reflection = Matrix::from_fn(2, 2, |i, j| if (i, j) == (1, 1) { -1.0 } else { 1.0 });
+    let rotation = Matrix::from_fn(2, 2, |i, j| if (i, j) == (1, 0) { -1.0 } else { 1.0 });
+    let scaled =
+        |a: &Matrix, k: i32| Matrix::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)] * 2f64.powi(k));
+    for a in [&random, &reflection, &rotation] {
+        let mut reference = eigenvalues(a).unwrap();
+        let key = |x: &Complex64, y: &Complex64| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im));
+        reference.sort_by(key);
+        for k in [-1000, -600, -160, 155, 600, 1000] {
+            let mut found = eigenvalues(&scaled(a, k)).unwrap();
+            found.sort_by(key);
+            let expected: Vec<Complex64> = reference.iter().map(|l| l * 2f64.powi(k)).collect();
+            assert_eq!(found, expected, "2^{k}·A");
+        }
+    }
+    // And the values themselves: ±√2 and 1 ± i, at 2^±1000.
+    for k in [-1000, 1000] {
+        let s = 2f64.powi(k);
+        let mut r = eigenvalues(&scaled(&reflection, k)).unwrap();
+        r.sort_by(|x, y| x.re.total_cmp(&y.re));
+        assert!(
+            (r[0].re / s + 2f64.sqrt()).abs() < 4e-16 && (r[1].re / s - 2f64.sqrt()).abs() < 4e-16
+        );
+        for l in eigenvalues(&scaled(&rotation, k)).unwrap() {
+            assert!(
+                (l.re / s - 1.0).abs() < 4e-16 && (l.im.abs() / s - 1.0).abs() < 4e-16,
+                "{l}"
+            );
+        }
+    }
+}
+
+#[test]
+fn nearly_repeated_and_repeated_eigenvalues_converge() {
+    // Day's matrix: det(λI − A) = λ⁴ + (η² − 2)λ² + 1, so λ² = μ with
+    // μ = (2 − η² ± iη·√(4 − η²))/2: pairs η apart near ±1 for small η
+    // (well conditioned: A departs from normal by O(η) too), a defective
+    // double ±i at η = 2, where round-off moves them by √ε.
+    for eta in [1e-12, 1e-8, 5e-6, 0.5, 2.0] {
+        let a = Matrix::from_fn(4, 4, |i, j| match (i, j) {
+            (0, 1) | (1, 0) | (2, 3) | (3, 2) => 1.0,
+            (1, 2) => eta,
+            (2, 1) => -eta,
+            _ => 0.0,
+        });
+        let half = Complex64::new(
+            0.5 * (2.0 - eta * eta),
+            0.5 * eta * (4.0 - eta * eta).max(0.0).sqrt(),
+        );
+        let expected: Vec<Complex64> = [half, half.conj()]
+            .iter()
+            .flat_map(|mu| [mu.sqrt(), -mu.sqrt()])
+            .collect();
+        let tol = if eta == 2.0 {
+            4.0 * f64::EPSILON.sqrt()
+        } else {
+            64.0 * f64::EPSILON
+        };
+        let found = eigenvalues(&a).unwrap_or_else(|e| panic!("η = {eta}: {e}"));
+        assert_same_spectrum(&found, &expected, tol, &format!("η = {eta}"));
+    }
+}
