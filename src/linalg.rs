@@ -5,9 +5,9 @@
 //! Three things, each the textbook algorithm: a row-major [`Matrix`], an LU
 //! factorisation with partial pivoting ([`Lu`]), and the eigenvalues of a
 //! real square matrix ([`eigenvalues`]: Householder reduction to Hessenberg
-//! form, then Francis' implicit double-shift QR). The matrices are small, so
-//! a blocked library would spend more time in its set-up (and in the build)
-//! than in the arithmetic.
+//! form, then Francis' implicit double-shift QR). Most of the matrices are
+//! 3×3 and 4×4, where a blocked library spends more in its set-up than in
+//! the arithmetic; a chain's few hundred rows are the largest.
 
 use std::ops::{Index, IndexMut};
 
@@ -178,7 +178,8 @@ impl Lu {
 }
 
 /// Sweeps of the QR iteration allowed in all, per row of the matrix (with at
-/// least 10 rows counted), as LAPACK's `dlahqr` (`ITMAX = 30·max(10, n)`).
+/// least 10 rows counted): LAPACK `dlahqr`'s `ITMAX = 30·max(10, n)`, which
+/// `dlahqr` allows afresh after each deflation and this allows once.
 const QR_SWEEPS_PER_ROW: usize = 30;
 
 /// Sweeps without a deflation after which an exceptional shift is taken, as
@@ -188,21 +189,23 @@ const EXCEPTIONAL_EVERY: usize = 10;
 /// The eigenvalues of a real square matrix, in no particular order.
 ///
 /// The matrix is first scaled by a power of two (exact) to largest entry
-/// about 1, so that no product of entries overflows or underflows; the
-/// eigenvalues are scaled back. Then Householder reduction to upper
-/// Hessenberg form (EISPACK `orthes`) and Francis' implicit double-shift QR
-/// iteration (EISPACK `hqr`; Wilkinson & Reinsch, *Handbook for Automatic
-/// Computation* II, contribution II/14; *Numerical Recipes*, 3rd ed.,
-/// §11.6). A subdiagonal entry deflates when it is below `ε` times its two
-/// diagonal neighbours. Every 10 sweeps without a deflation an exceptional
-/// shift is taken, from the bottom of the active block and the top in turn,
-/// and at most `30·max(10, n)` sweeps are taken in all (both as LAPACK's
-/// `dlahqr`). Both stages are orthogonal similarity transformations, so each
-/// eigenvalue carries a round-off of order `ε·‖A‖` times its condition
-/// number; steplab balances its amplification matrices first (their units
-/// mix Δt and Ω²).
+/// about 1, so that no product of two entries overflows and none of the
+/// matrix's size underflows (products far below `ε` times its largest entry
+/// may, harmlessly); the eigenvalues are scaled back. Then Householder
+/// reduction to upper Hessenberg form (EISPACK `orthes`) and Francis'
+/// implicit double-shift QR iteration (EISPACK `hqr`; Wilkinson & Reinsch,
+/// *Handbook for Automatic Computation* II, contribution II/14; *Numerical
+/// Recipes*, 3rd ed., §11.6). A subdiagonal entry deflates when it is below
+/// `ε` times its two diagonal neighbours. Every 10 sweeps without a
+/// deflation an exceptional shift is taken, from the top of the active block
+/// and the bottom in turn (LAPACK's `dlahqr`), and at most `30·max(10, n)`
+/// sweeps are taken in all. Both stages are orthogonal similarity
+/// transformations, so each eigenvalue carries a round-off of order `ε·‖A‖`
+/// times its condition number; steplab balances its amplification matrices
+/// first (their units mix Δt and Ω²).
 ///
-/// An error for a non-finite entry or when the sweeps run out.
+/// An error for a non-finite entry or when the sweeps run out. An
+/// eigenvalue beyond `f64::MAX` comes back infinite.
 ///
 /// ```
 /// use steplab::linalg::{Matrix, eigenvalues};
@@ -265,12 +268,12 @@ pub fn eigenvalues(m: &Matrix) -> Result<Vec<Complex64>, String> {
                 // Exceptional shifts c + (3/4 ± 0.66i)·s: break a cycle of
                 // the standard ones (the cyclic permutation's are 0).
                 let (c, s) = if since_deflation % (2 * EXCEPTIONAL_EVERY) == 0 {
+                    (x, a[(hi, hi - 1)].abs() + a[(hi - 1, hi - 2)].abs())
+                } else {
                     (
                         a[(lo, lo)],
                         a[(lo + 1, lo)].abs() + a[(lo + 2, lo + 1)].abs(),
                     )
-                } else {
-                    (x, a[(hi, hi - 1)].abs() + a[(hi - 1, hi - 2)].abs())
                 };
                 (c + 0.75 * s, c + 0.75 * s, -0.4375 * s * s)
             } else {

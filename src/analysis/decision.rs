@@ -93,8 +93,8 @@ pub const DECISION3_ROUND_OFF: f64 = 128.0 * f64::EPSILON;
 /// is as small as its round-off; at multiple roots, where `D` is; a complex
 /// pair within `tol` of the real axis, which counts as real and makes
 /// `|D| ≤ 4·tol²·(2R)⁴` (`R = 3·max|g_ij|` bounds the roots) — `decided`
-/// is false and the eigenvalues decide (QR iteration, with clusters merged, and the
-/// `|Im λ| ≤ tol` rule).
+/// is false and the eigenvalues decide (QR iteration, with clusters merged,
+/// and the `|Im λ| ≤ tol` rule).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Decision3 {
     /// `ρ ≤ 1 + tol` (where `decided`).

@@ -1,6 +1,6 @@
 //! Eigenvalues of amplification matrices: closed form for 2×2 (a few
-//! nanoseconds, what sweeps need), a dense QR iteration beyond ([`eigenvalues`]), with the
-//! two rules that keep larger states honest:
+//! nanoseconds, what sweeps need), a dense QR iteration beyond
+//! ([`eigenvalues`]), with the two rules that keep larger states honest:
 //!
 //! - **Clusters.** A perturbation ε of a matrix moves a `k`-fold defective
 //!   eigenvalue by `ε^{1/k}` (a triple root by 6e-6 at ε = 2e-16), but the
@@ -206,9 +206,9 @@ pub fn merge_clusters(eigenvalues: &mut [Complex64], scale: f64) {
 }
 
 impl Amplification {
-    /// The eigenvalues of `G`: closed form for 2×2; beyond, the QR iteration's on the
-    /// balanced matrix with coalescing roots merged, ordered by decreasing
-    /// modulus (then by imaginary part, positive first).
+    /// The eigenvalues of `G`: closed form for 2×2; beyond, the QR
+    /// iteration's on the balanced matrix with coalescing roots merged,
+    /// ordered by decreasing modulus (then by imaginary part, positive first).
     ///
     /// Symplectic Euler's at Ω = 1 lie on the unit circle, at
     /// `λ = (2 − Ω² ± iΩ√(4 − Ω²))/2`:
@@ -246,8 +246,8 @@ impl Amplification {
     }
 }
 
-/// The eigenvalues of `G`: [`Eig2`] for 2×2; the QR iteration with clusters merged beyond,
-/// ordered by decreasing modulus (then by imaginary part, positive first).
+/// The eigenvalues of `G`: [`Eig2`] for 2×2; the QR iteration with clusters
+/// merged beyond, ordered by decreasing modulus (then by imaginary part, positive first).
 pub fn eigenvalues_of(g: &Amplification) -> Vec<Complex64> {
     if let Some(m) = g.mat2() {
         return Eig2::new(&m).eigenvalues().to_vec();
@@ -347,7 +347,8 @@ pub fn characteristic_polynomial(g: &Amplification) -> Vec<f64> {
 }
 
 /// The roots of the monic `λ^n + c_{n−1}λ^{n−1} + … + c₀` (`c` low order first):
-/// closed form for degree 1 and 2 (no cancellation), the QR iteration on the companion matrix beyond.
+/// closed form for degree 1 and 2 (no cancellation), the QR iteration on the
+/// companion matrix beyond.
 pub fn polynomial_roots(c: &[f64]) -> Vec<Complex64> {
     match c.len() {
         0 => vec![],

@@ -284,25 +284,44 @@ fn the_deflated_quadratics_round_off_bounds_are_positive_and_small() {
     }
 }
 
-/// BDF2 on the critical line δ = 2Ω: the oscillator's eigenvalue −√K is
-/// double, and BDF2 maps it to the roots of (3/2 + Ω)ζ² − 2ζ + 1/2 = 0, a
-/// complex pair for Ω > 1/2 with |ζ|² = 1/(3 + 2Ω), each twice: `G` is
-/// defective there, a case the QR iteration must converge on. The merged
-/// mean of each pair carries a round-off of order ε times `G`'s entries (Ω).
+/// BDF2 about the critical line δ = 2Ω. The oscillator's eigenvalues in
+/// units of Δt are μ = (−δ ± √(δ² − 4Ω²))/2, and BDF2 maps each to the roots
+/// of (3/2 − μ)ζ² − 2ζ + 1/2 = 0, ζ = (2 ± √(1 + 2μ))/(3 − 2μ). On the line
+/// μ = −Ω is double, a complex pair with |ζ|² = 1/(3 + 2Ω) for Ω > 1/2
+/// taken twice: `G` is defective, a case the QR iteration must converge on.
+/// On both sides, δ = 2Ω(1 ± 1/100), the four roots are simple. G's entries
+/// grow like Ω, and so does the relative round-off of ρ.
 #[test]
-fn bdf2_on_the_critical_line_has_the_closed_form_spectral_radius() {
+fn bdf2_about_the_critical_line_has_the_closed_form_spectral_radius() {
+    use num_complex::Complex64;
     use steplab::analysis::amplification_matrix;
     let bdf2: steplab::method::Method = "bdf2".parse().unwrap();
+    let closed_form = |omega: f64, delta: f64| {
+        let root = Complex64::new(delta * delta - 4.0 * omega * omega, 0.0).sqrt();
+        [-1.0, 1.0]
+            .iter()
+            .flat_map(|&a| {
+                let mu = (-delta + a * root) / 2.0;
+                let w = (1.0 + 2.0 * mu).sqrt();
+                [(2.0 + w) / (3.0 - 2.0 * mu), (2.0 - w) / (3.0 - 2.0 * mu)]
+            })
+            .fold(0.0_f64, |r, z| r.max(z.norm()))
+    };
     for k in 0..=100 {
         let omega = 10f64.powf(k as f64 / 20.0);
-        let rho = amplification_matrix(&bdf2, omega, 2.0 * omega)
-            .unwrap()
-            .spectral_radius();
-        let expected = 1.0 / (3.0 + 2.0 * omega).sqrt();
-        let tol = 64.0 * f64::EPSILON * (1.0 + omega);
-        assert!(
-            (rho / expected - 1.0).abs() <= tol,
-            "Ω = {omega}: ρ = {rho}, 1/√(3 + 2Ω) = {expected}"
-        );
+        let on_line = 1.0 / (3.0 + 2.0 * omega).sqrt();
+        assert!((closed_form(omega, 2.0 * omega) / on_line - 1.0).abs() < 1e-12);
+        for side in [0.99, 1.0, 1.01] {
+            let delta = 2.0 * omega * side;
+            let rho = amplification_matrix(&bdf2, omega, delta)
+                .unwrap()
+                .spectral_radius();
+            let expected = closed_form(omega, delta);
+            let tol = 64.0 * f64::EPSILON * (1.0 + omega);
+            assert!(
+                (rho / expected - 1.0).abs() <= tol,
+                "Ω = {omega}, δ = {delta}: ρ = {rho}, closed form {expected}"
+            );
+        }
     }
 }

@@ -251,6 +251,16 @@ fn scaling_by_a_power_of_two_scales_the_eigenvalues_exactly_across_the_range() {
             assert_eq!(found, expected, "2^{k}·A");
         }
     }
+    // A matrix of subnormals: 2^−1064·[[2, 1], [1, 2]] has the eigenvalues
+    // 3·2^−1064 and 2^−1064, exactly representable.
+    let tiny = 2f64.powi(-1064);
+    let sub = Matrix::from_fn(2, 2, |i, j| if i == j { 2.0 * tiny } else { tiny });
+    let mut l = eigenvalues(&sub).unwrap();
+    l.sort_by(|x, y| x.re.total_cmp(&y.re));
+    assert_eq!(
+        l,
+        [Complex64::new(tiny, 0.0), Complex64::new(3.0 * tiny, 0.0)]
+    );
     // And the values themselves: ±√2 and 1 ± i, at 2^±1000.
     for k in [-1000, 1000] {
         let s = 2f64.powi(k);

@@ -6,9 +6,8 @@
 //! read back: an SVG must parse and hold a legend and both axis titles, a
 //! PNG must decode, a CSV must have a header and rows of its width.
 //!
-//! Written here rather than with trycmd: its dependencies change the
-//! features of crates the release build shares, so `cargo test --release`
-//! would rebuild those instead of reusing the release build.
+//! Written here rather than with trycmd, whose dependencies the set-up's
+//! `cargo test --release` would compile too.
 
 use std::process::Command;
 
