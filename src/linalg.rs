@@ -98,8 +98,9 @@ impl IndexMut<(usize, usize)> for Matrix {
 
 /// `P·A = L·U` with partial pivoting (Golub & Van Loan, *Matrix
 /// Computations*, Algorithm 3.4.1): `L` unit lower triangular below the
-/// diagonal of `factors`, `U` on and above it, row `i` of `P·A` row
-/// `rows[i]` of `A`.
+/// diagonal of `factors`, `U` on and above it; `P` the row exchanges
+/// `k ↔ swaps[k]` in turn (LAPACK's `ipiv`), so that a solve permutes its
+/// right-hand side in place.
 ///
 /// A singular matrix factors without complaint; its solves divide by the
 /// zero pivot and return infinities or NaN, which the Newton iteration
@@ -118,7 +119,7 @@ impl IndexMut<(usize, usize)> for Matrix {
 #[derive(Clone, Debug)]
 pub struct Lu {
     factors: Matrix,
-    rows: Vec<usize>,
+    swaps: Vec<usize>,
 }
 
 impl Lu {
@@ -126,7 +127,7 @@ impl Lu {
     pub fn new(mut a: Matrix) -> Self {
         let n = a.nrows();
         assert_eq!(n, a.ncols(), "LU of a square matrix");
-        let mut rows: Vec<usize> = (0..n).collect();
+        let mut swaps = Vec::with_capacity(n);
         for k in 0..n {
             let pivot = (k..n).fold(k, |p, i| {
                 if a[(i, k)].abs() > a[(p, k)].abs() {
@@ -135,8 +136,8 @@ impl Lu {
                     p
                 }
             });
+            swaps.push(pivot);
             if pivot != k {
-                rows.swap(k, pivot);
                 for j in 0..n {
                     a.entries.swap(k * n + j, pivot * n + j);
                 }
@@ -157,23 +158,24 @@ impl Lu {
                 }
             }
         }
-        Lu { factors: a, rows }
+        Lu { factors: a, swaps }
     }
 
     /// Overwrites `b` with `A⁻¹·b`: `L·y = P·b` forward, `U·x = y` backward.
     pub fn solve_in_place(&self, b: &mut [f64]) {
-        let (n, f) = (self.rows.len(), &self.factors);
+        let (n, f) = (self.swaps.len(), &self.factors);
         assert_eq!(b.len(), n, "right-hand side of the factored size");
-        let mut y: Vec<f64> = self.rows.iter().map(|&r| b[r]).collect();
+        for (k, &pivot) in self.swaps.iter().enumerate() {
+            b.swap(k, pivot);
+        }
         for i in 0..n {
-            let s: f64 = (0..i).map(|j| f[(i, j)] * y[j]).sum();
-            y[i] -= s;
+            let s: f64 = (0..i).map(|j| f[(i, j)] * b[j]).sum();
+            b[i] -= s;
         }
         for i in (0..n).rev() {
-            let s: f64 = (i + 1..n).map(|j| f[(i, j)] * y[j]).sum();
-            y[i] = (y[i] - s) / f[(i, i)];
+            let s: f64 = (i + 1..n).map(|j| f[(i, j)] * b[j]).sum();
+            b[i] = (b[i] - s) / f[(i, i)];
         }
-        b.copy_from_slice(&y);
     }
 }
 
